@@ -1,0 +1,1 @@
+# fm_anim: the scene loader (YAML -> description structs -> core SceneData).

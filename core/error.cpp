@@ -1,0 +1,28 @@
+#include "error.h"
+
+namespace fm {
+namespace {
+
+std::string Join(const std::vector<Diagnostic>& diagnostics) {
+  std::string all;
+  for (const Diagnostic& d : diagnostics) {
+    if (!all.empty()) all += '\n';
+    all += d.Format();
+  }
+  return all;
+}
+
+}  // namespace
+
+std::string Diagnostic::Format() const {
+  std::string s = where.file;
+  if (where.line > 0) s += ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
+  s += ": ";
+  if (!key.empty()) s += key + ": ";
+  return s + message;
+}
+
+ConfigError::ConfigError(std::vector<Diagnostic> diagnostics)
+    : std::runtime_error(Join(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+
+}  // namespace fm

@@ -1,0 +1,36 @@
+#pragma once
+// The one place that spells the CUDA execution-space qualifiers: code marked FM_CPU_GPU is
+// compiled for the host by the C++ compiler and for the device by nvcc.
+#if defined(__CUDACC__)
+#define FM_CPU_GPU __host__ __device__
+#else
+#define FM_CPU_GPU
+#endif
+
+#include <cmath>
+#include <limits>
+
+#include <glm/glm.hpp>
+
+namespace fm {
+
+template <class T> using Vec3 = glm::vec<3, T, glm::defaultp>;
+template <class T> using Mat3 = glm::mat<3, 3, T, glm::defaultp>;
+
+template <class T> FM_CPU_GPU inline T Sqrt(T x) { return std::sqrt(x); }
+template <class T> FM_CPU_GPU inline T Abs(T x) { return std::fabs(x); }
+template <class T> FM_CPU_GPU inline T Min(T a, T b) { return b < a ? b : a; }
+template <class T> FM_CPU_GPU inline T Max(T a, T b) { return a < b ? b : a; }
+template <class T> FM_CPU_GPU inline T Clamp(T x, T lo, T hi) { return Min(Max(x, lo), hi); }
+template <class T> FM_CPU_GPU inline T Pow(T x, T y) { return std::pow(x, y); }
+template <class T> FM_CPU_GPU inline T Infinity() { return std::numeric_limits<T>::infinity(); }
+template <class T> FM_CPU_GPU inline T Epsilon() { return std::numeric_limits<T>::epsilon(); }
+template <class T> FM_CPU_GPU inline bool IsFinite(T x) { return std::isfinite(x); }
+
+template <class T> FM_CPU_GPU inline void Swap(T& a, T& b) {
+  T t = a;
+  a = b;
+  b = t;
+}
+
+}  // namespace fm

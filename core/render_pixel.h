@@ -1,0 +1,56 @@
+#pragma once
+// The per-pixel kernel every renderer launches: camera ray, nearest hit over all objects (the
+// seed's depth buffer, per pixel), normal from the analytic gradient, Blinn–Phong colour.
+#include "camera.h"
+#include "intersect.h"
+#include "scene_view.h"
+#include "shading.h"
+
+namespace fm {
+
+
+template <class T> struct PixelResult {
+  Vec3<T> color;  // linear RGB
+  T alpha;
+  T depth;         // ray parameter of the first hit with a unit direction; +inf for none
+  Vec3<T> normal;  // world-space unit outward normal; 0 for none
+  int object;      // index of the object hit, -1 for none
+};
+
+template <class T>
+FM_CPU_GPU inline PixelResult<T> RenderPixel(const SceneView<T>& scene, const TraceSettings& ts,
+                                             int i, int j) {
+  const Ray<T> ray = CameraRay(scene.camera, i, j);
+  T nearest = Infinity<T>();
+  int hitObject = -1;
+  for (int k = 0; k < scene.objectCount; ++k) {
+    T t;
+    // Only a strictly nearer hit replaces the current one, so ties go to the earlier object.
+    if (Intersect(scene.objects[k], ts, ray.origin, ray.direction, T(0), nearest, t) &&
+        (hitObject < 0 || t < nearest)) {
+      nearest = t;
+      hitObject = k;
+    }
+  }
+  PixelResult<T> out;
+  if (hitObject < 0) {
+    out.color = scene.background;
+    out.alpha = scene.backgroundAlpha;
+    out.depth = Infinity<T>();
+    out.normal = Vec3<T>(T(0));
+    out.object = -1;
+    return out;
+  }
+  const FreeFormView<T>& ff = scene.objects[hitObject];
+  const Vec3<T> p = ray.origin + nearest * ray.direction;
+  const Vec3<T> n = OutwardNormal(ff, p);
+  out.color = ShadeBlinnPhong(scene.materials[ff.material], scene.lights, scene.lightCount, p, n,
+                              -ray.direction);
+  out.alpha = T(1);
+  out.depth = nearest;
+  out.normal = n;
+  out.object = hitObject;
+  return out;
+}
+
+}  // namespace fm

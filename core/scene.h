@@ -1,0 +1,67 @@
+#pragma once
+// A scene in core terms, on the host: world-space free forms, materials, lights and camera, in
+// double precision. Loaders build it; FlatScene turns it into the flat view a kernel reads.
+#include <string>
+#include <vector>
+
+#include "scene_view.h"
+
+namespace fm {
+
+struct FreeFormData {
+  std::string name;
+  Quadric<double> base;
+  std::vector<Perturbation<double>> perturbations;
+  int degree = 3;
+  Box<double> bounds;  // world box containing the solid
+  int material = 0;
+};
+
+struct SceneData {
+  int width = 640, height = 480;
+  Vec3<double> background{0.0};
+  double backgroundAlpha = 0.0;
+  CameraView<double> camera;
+  std::vector<LightView<double>> lights;
+  std::vector<MaterialView<double>> materials;
+  std::vector<FreeFormData> objects;
+};
+
+// The scene in precision T as flat arrays, and the SceneView over them. Holds the storage the
+// view points into, so it must outlive any render that uses the view.
+template <class T> class FlatScene {
+ public:
+  explicit FlatScene(const SceneData& scene) {
+    for (const FreeFormData& ff : scene.objects)
+      for (const Perturbation<double>& p : ff.perturbations)
+        perturbations_.push_back(p.template Cast<T>());
+    std::size_t first = 0;
+    for (const FreeFormData& ff : scene.objects) {
+      objects_.push_back({ff.base.Cast<T>(), perturbations_.data() + first,
+                          int(ff.perturbations.size()), ff.degree, ff.bounds.Cast<T>(),
+                          ff.material});
+      first += ff.perturbations.size();
+    }
+    for (const MaterialView<double>& m : scene.materials)
+      materials_.push_back({Vec3<T>(m.color), T(m.ambient), T(m.diffuse), T(m.specular),
+                            T(m.shininess)});
+    for (const LightView<double>& l : scene.lights)
+      lights_.push_back({l.kind, Vec3<T>(l.vector), Vec3<T>(l.radiance)});
+    view_ = {objects_.data(), int(objects_.size()), materials_.data(), lights_.data(),
+             int(lights_.size()), scene.camera.Cast<T>(), Vec3<T>(scene.background),
+             T(scene.backgroundAlpha)};
+  }
+  FlatScene(const FlatScene&) = delete;
+  FlatScene& operator=(const FlatScene&) = delete;
+
+  const SceneView<T>& View() const { return view_; }
+
+ private:
+  std::vector<Perturbation<T>> perturbations_;
+  std::vector<FreeFormView<T>> objects_;
+  std::vector<MaterialView<T>> materials_;
+  std::vector<LightView<T>> lights_;
+  SceneView<T> view_;
+};
+
+}  // namespace fm

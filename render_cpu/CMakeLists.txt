@@ -1,0 +1,2 @@
+add_library(fm_render_cpu STATIC frame.cpp renderer.cpp)
+target_link_libraries(fm_render_cpu PUBLIC fm_core Threads::Threads)

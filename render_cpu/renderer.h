@@ -1,0 +1,36 @@
+#pragma once
+// The CPU renderer: launches core's per-pixel kernel over tiles on a pool of threads. Every pixel
+// is computed by the same code whatever thread or tile it falls in, so the output is bit-identical
+// for any thread count and tile size.
+#include <atomic>
+#include <functional>
+
+#include "core/intersect.h"
+#include "core/scene.h"
+#include "render_cpu/frame.h"
+
+namespace fm {
+
+enum class Precision { Float, Double };
+
+struct RenderSettings {
+  TraceSettings trace;
+  Precision precision = Precision::Double;
+  int threads = 0;     // 0: one per hardware thread
+  int tileSize = 32;   // pixels per tile side
+  int width = 0;       // 0: the scene's size
+  int height = 0;
+  bool depth = false;   // fill FrameBuffers::depth
+  bool normal = false;  // fill FrameBuffers::normal
+};
+
+struct RenderControl {
+  const std::atomic<bool>* cancel = nullptr;           // set to stop; the render throws Cancelled
+  std::function<void(int tilesDone, int tiles)> progress;  // called from worker threads, serialised
+};
+
+// Throws ValueError for settings out of range, Cancelled when stopped.
+FrameBuffers RenderFrame(const SceneData& scene, const RenderSettings& settings,
+                         const RenderControl& control = {});
+
+}  // namespace fm

@@ -1,0 +1,1 @@
+# fm_io (tools/io) and the freemorph command (tools/freemorph).
