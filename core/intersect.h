@@ -121,6 +121,9 @@ FM_CPU_GPU inline bool IntersectExact(const FreeFormView<T>& ff, Vec3<T> o, Vec3
         tHit = ta + u * (tb - ta);
         return true;
       }
+    } else if (r.base(ta) >= T(0) && r(ta) >= T(0)) {  // a touch at a break, e.g. a tangent ray
+      tHit = ta;
+      return true;
     }
     ta = tb;
   }

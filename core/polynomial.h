@@ -72,6 +72,10 @@ template <class T> FM_CPU_GPU inline void PowerToBernstein(const Poly<T>& p, T* 
   }
   for (int r = 1; r <= n; ++r)
     for (int j = n; j >= r; --j) b[j] += b[j - 1];
+  // The end coefficients are the end values; take them directly, free of the scaling's rounding.
+  T sum = p.c[0];
+  for (int i = 1; i <= n; ++i) sum += p.c[i];
+  b[n] = sum;
 }
 
 // de Casteljau at 1/2: left and right halves, each reparametrised to [0, 1].
@@ -222,6 +226,21 @@ FM_CPU_GPU inline int IsolateRoots(const Poly<T>& p, RootInterval<T>* out, int m
   stack[0].hi = T(1);
   stack[0].depth = 0;
   PowerToBernstein(p, stack[0].b);
+  // Appends a root interval. A root exactly on a split point is seen by both halves: as an exact
+  // zero at one's end and inside the other's unresolved interval; those merge into one.
+  auto append = [&](T lo, T hi, bool isolated) {
+    if (found > 0) {
+      RootInterval<T>& prev = out[found - 1];
+      const bool pointInPrev = lo == hi && !prev.isolated && prev.lo <= lo && lo <= prev.hi;
+      const bool prevInNew = prev.lo == prev.hi && !isolated && lo <= prev.lo && prev.lo <= hi;
+      if (pointInPrev) return;
+      if (prevInNew) {
+        prev = {lo, hi, isolated};
+        return;
+      }
+    }
+    out[found++] = {lo, hi, isolated};
+  };
   while (top > 0 && found < maxOut) {
     Node& node = stack[--top];
     // Zeros at the ends are roots; keep them out of the sign count by ignoring exact zeros.
@@ -231,15 +250,15 @@ FM_CPU_GPU inline int IsolateRoots(const Poly<T>& p, RootInterval<T>* out, int m
       if (node.b[i] != T(0)) nz[m++] = node.b[i];
     int changes = 0;
     for (int i = 1; i < m; ++i) changes += (nz[i] < T(0)) != (nz[i - 1] < T(0));
-    const bool rootAtLo = node.b[0] == T(0) && node.lo == T(0);
+    const bool rootAtLo = node.b[0] == T(0) && node.depth == 0;
     const bool rootAtHi = node.b[n] == T(0);
-    if (rootAtLo) out[found++] = {node.lo, node.lo, true};
+    if (rootAtLo) append(node.lo, node.lo, true);
     if (found >= maxOut) break;
     if (changes == 1) {
-      out[found++] = {node.lo, node.hi, true};
+      append(node.lo, node.hi, true);
     } else if (changes > 1) {
       if (node.depth >= maxDepth) {
-        out[found++] = {node.lo, node.hi, false};
+        append(node.lo, node.hi, false);
       } else {
         const T lo = node.lo, hi = node.hi, mid = T(0.5) * (node.lo + node.hi);
         const int depth = node.depth + 1;
@@ -258,7 +277,7 @@ FM_CPU_GPU inline int IsolateRoots(const Poly<T>& p, RootInterval<T>* out, int m
         continue;
       }
     }
-    if (rootAtHi && found < maxOut) out[found++] = {node.hi, node.hi, true};
+    if (rootAtHi && found < maxOut) append(node.hi, node.hi, true);
   }
   return found;
 }

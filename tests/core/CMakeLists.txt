@@ -1,0 +1,5 @@
+fm_add_test(quadric_test SOURCES quadric_test.cpp LIBS fm_core)
+fm_add_test(polynomial_test SOURCES polynomial_test.cpp LIBS fm_core)
+fm_add_test(free_form_test SOURCES free_form_test.cpp LIBS fm_core)
+fm_add_test(intersect_test SOURCES intersect_test.cpp LIBS fm_core)
+fm_add_test(camera_test SOURCES camera_test.cpp LIBS fm_core)

@@ -1,0 +1,39 @@
+#include "core/camera.h"
+
+#include <gtest/gtest.h>
+
+namespace fm {
+namespace {
+
+TEST(Camera, PerspectiveRayThroughPixelCentreFollowsTheDocumentedFormula) {
+  const CameraView<double> cam = MakeCamera({0, 0, 4}, {0, 0, 0}, {0, 1, 0}, false, 90.0, 2.0, 4, 2);
+  // Pixel (3, 0): u = (2·3.5/4 − 1)·2 = 1.5, v = 1 − 2·0.5/2 = 0.5, tan(45°) = 1.
+  // forward = -z, right = forward × up = +x, up' = +y: d = normalize(1.5, 0.5, -1).
+  const Ray<double> r = CameraRay(cam, 3, 0);
+  const Vec3<double> e = glm::normalize(Vec3<double>(1.5, 0.5, -1));
+  EXPECT_NEAR(r.direction.x, e.x, 1e-15);
+  EXPECT_NEAR(r.direction.y, e.y, 1e-15);
+  EXPECT_NEAR(r.direction.z, e.z, 1e-15);
+  EXPECT_EQ(r.origin, Vec3<double>(0, 0, 4));
+}
+
+TEST(Camera, OrthographicRaysStartOnTheImagePlane) {
+  const CameraView<double> cam = MakeCamera({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, true, 40.0, 4.0, 8, 4);
+  // Pixel (0, 3): u = (2·0.5/8 − 1)·2 = −1.75, v = 1 − 2·3.5/4 = −0.75, half height 2.
+  const Ray<double> r = CameraRay(cam, 0, 3);
+  EXPECT_NEAR(r.origin.x, -3.5, 1e-15);
+  EXPECT_NEAR(r.origin.y, -1.5, 1e-15);
+  EXPECT_NEAR(r.origin.z, 5.0, 1e-15);
+  EXPECT_EQ(r.direction, Vec3<double>(0, 0, -1));
+}
+
+TEST(Camera, RightHandedBasis) {
+  const CameraView<double> cam = MakeCamera({3, 2, 1}, {0, 0, 0}, {0, 0, 1}, false, 40, 2, 10, 10);
+  EXPECT_NEAR(glm::dot(cam.forward, cam.right), 0, 1e-15);
+  EXPECT_NEAR(glm::dot(cam.forward, cam.up), 0, 1e-15);
+  EXPECT_NEAR(glm::length(cam.up), 1, 1e-15);
+  EXPECT_GT(cam.up.z, 0);  // up' leans toward the requested up
+}
+
+}  // namespace
+}  // namespace fm
