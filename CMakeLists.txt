@@ -28,6 +28,21 @@ find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenImageIO REQUIRED)
+# Debian's OpenImageIO package config lists /usr/include/opencv4 whether or not OpenCV's headers
+# are installed, and CMake refuses an include directory that does not exist: keep the ones that do.
+foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
+  if(dirs)
+    set(kept "")
+    foreach(dir IN LISTS dirs)
+      if(EXISTS "${dir}")
+        list(APPEND kept "${dir}")
+      endif()
+    endforeach()
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${kept}")
+  endif()
+endforeach()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 

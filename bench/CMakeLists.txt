@@ -1,0 +1,2 @@
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE fm_anim fm_render_cpu)

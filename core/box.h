@@ -16,6 +16,7 @@ template <class T> struct Box {
 // comparisons handle; a ray lying in a slab's face plane (0·inf = NaN) is kept conservatively.
 template <class T>
 FM_CPU_GPU inline bool ClipRayToBox(const Box<T>& box, Vec3<T> o, Vec3<T> d, T& tMin, T& tMax) {
+  if (box.Empty()) return false;
   for (int axis = 0; axis < 3; ++axis) {
     const T inv = T(1) / d[axis];
     T t0 = (box.lo[axis] - o[axis]) * inv;

@@ -16,10 +16,19 @@ std::string Join(const std::vector<Diagnostic>& diagnostics) {
 
 std::string Diagnostic::Format() const {
   std::string s = where.file;
-  if (where.line > 0) s += ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
+  if (where.line > 0) {
+    s += ':';
+    s += std::to_string(where.line);
+    s += ':';
+    s += std::to_string(where.column);
+  }
   s += ": ";
-  if (!key.empty()) s += key + ": ";
-  return s + message;
+  if (!key.empty()) {
+    s += key;
+    s += ": ";
+  }
+  s += message;
+  return s;
 }
 
 ConfigError::ConfigError(std::vector<Diagnostic> diagnostics)

@@ -9,8 +9,8 @@ namespace fm {
 enum class Method : int { Exact, March };
 
 struct MarchSettings {
-  int steps = 512;       // uniform samples over the ray's span inside the bounds
-  int bisections = 30;   // bisections of the first bracket that changes sign
+  int steps = 128;      // uniform samples over the ray's span inside the bounds
+  int bisections = 24;  // bisections of the first bracket that changes sign
 };
 
 struct TraceSettings {

@@ -1,0 +1,50 @@
+#pragma once
+// Description structs to core's world-space SceneData. The loader runs the checks below on
+// every object and camera it reads, so building a loaded scene never fails.
+#include <optional>
+#include <vector>
+
+#include "anim/scene_desc.h"
+#include "core/affine.h"
+#include "core/scene.h"
+
+namespace fm {
+
+// translate · rotate · scale as an affine map from the local frame to the enclosing one.
+Affine AffineFromTransform(const TransformDesc& t);
+
+// The shape's quadric in its enclosing frame (its own transform applied).
+Quadric<double> ShapeQuadric(const ShapeDesc& shape);
+
+enum class ObjectProblem {
+  None,
+  NotFinite,   // a world coefficient overflowed (extreme translate, rotate or scale)
+  Unbounded,   // no automatic box and no box from the file
+  Empty,       // nothing is solid: the base is negative everywhere and nothing adds material
+  OutOfBounds  // the file's box misses the solid's automatic box
+};
+
+// An object's free form in world coordinates. `bounds` is the automatic box intersected with
+// the file's one; valid when problem == None.
+struct WorldFreeForm {
+  Quadric<double> base;
+  std::vector<Perturbation<double>> perturbations;
+  Box<double> bounds;
+  ObjectProblem problem = ObjectProblem::None;
+};
+
+WorldFreeForm ObjectInWorld(const ObjectDesc& object);
+
+enum class CameraProblem {
+  None,
+  NoViewDirection,  // look_at == position, or their difference overflows
+  UpParallel        // |normalize(forward) × normalize(up)| < 1e-9 (up zero included)
+};
+
+CameraProblem CheckCamera(const CameraDesc& camera);
+
+// Throws ValueError for a description the loader would have rejected: an object with a problem
+// above, a camera without a frame, a material name that `materials` does not define.
+SceneData BuildScene(const SceneDesc& desc);
+
+}  // namespace fm

@@ -1,0 +1,143 @@
+#pragma once
+// A scene as its file describes it (docs/SCENE_FORMAT.md): plain values in double precision,
+// nested as the YAML is, named shapes kept in their named form so that a timeline can address
+// any value by its dotted key path. Every field holds the format's documented default.
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/box.h"
+#include "core/error.h"
+#include "core/fm_base.h"
+#include "core/quadric.h"
+#include "core/shading.h"
+
+namespace fm {
+
+inline constexpr int kSceneFormat = 1;
+inline constexpr int kMaxImageSide = 32768;
+inline constexpr long long kMaxImagePixels = 134217728;  // 2^27: 2 GiB of RGBA float
+
+// worldFromLocal = translate · rotate · scale; rotation about x, then y, then z (R = Rz Ry Rx).
+struct TransformDesc {
+  Vec3<double> translate{0.0};
+  Vec3<double> rotateDegrees{0.0};  // key `rotate`
+  Vec3<double> scale{1.0};          // a single number in the file is a uniform scale
+};
+
+enum class ShapeKind { Quadric, Sphere, Ellipsoid, Plane, Cylinder, Cone, Paraboloid, Hyperboloid };
+
+// One quadric: ten coefficients (key `quadric`, or a bare list for a base), or a named shape
+// (key `shape`) with its parameters. Each field is read only by the kinds named beside it.
+struct ShapeDesc {
+  ShapeKind kind = ShapeKind::Quadric;
+  std::array<double, kQuadricCoeffs> coefficients{};  // quadric, in the seed's order
+  Vec3<double> center{0.0};                           // sphere, ellipsoid, cylinder, hyperboloid
+  Vec3<double> apex{0.0};                             // cone
+  Vec3<double> vertex{0.0};                           // paraboloid
+  Vec3<double> radii{1.0};                            // ellipsoid
+  Vec3<double> normal{0.0, 0.0, 1.0};                 // plane
+  Vec3<double> axis{0.0, 0.0, 1.0};                   // cylinder, cone, paraboloid, hyperboloid
+  double radius = 1.0;                                // sphere, cylinder, paraboloid, hyperboloid
+  double offset = 0.0;                                // plane
+  double angleDegrees = 45.0;                         // cone, half angle; key `angle`
+  double height = 1.0;                                // hyperboloid
+  int sheets = 1;                                     // hyperboloid
+  TransformDesc transform;  // applied before the enclosing object's transform
+  SourceLocation where;
+};
+
+struct PerturbationDesc {
+  ShapeDesc shape;
+  double factor = 0.0;
+  SourceLocation where;
+};
+
+struct FreeFormDesc {
+  ShapeDesc base;
+  int degree = 3;
+  std::vector<PerturbationDesc> perturbations;
+};
+
+struct MaterialDesc {
+  Vec3<double> color{0.8};  // linear RGB
+  double ambient = 0.1;
+  double diffuse = 0.8;
+  double specular = 0.4;
+  double shininess = 32.0;
+  SourceLocation where;
+};
+
+struct NamedMaterialDesc {
+  std::string name;
+  MaterialDesc material;
+};
+
+struct ObjectDesc {
+  std::string name;          // "object<N>" when the file gives none, N the index in `objects`
+  std::string materialName;  // a key of SceneDesc::materials; empty: `material` below is used
+  MaterialDesc material;     // the inline material, or the default one
+  TransformDesc transform;
+  std::optional<Box<double>> bounds;  // world-space box given by the file
+  FreeFormDesc freeform;
+  SourceLocation where;
+};
+
+enum class Projection { Perspective, Orthographic };
+
+struct CameraDesc {
+  Projection projection = Projection::Perspective;  // key `type`
+  Vec3<double> position{0.0, 0.0, 4.0};
+  Vec3<double> lookAt{0.0};  // key `look_at`
+  Vec3<double> up{0.0, 1.0, 0.0};
+  double fovYDegrees = 40.0;  // key `fov_y`, perspective only
+  double height = 2.0;        // world units seen vertically, orthographic only
+  SourceLocation where;
+};
+
+struct LightDesc {
+  LightKind kind = LightKind::Directional;  // key `type`
+  Vec3<double> direction{-1.0};             // directional: the way the light travels
+  Vec3<double> position{0.0};               // point
+  Vec3<double> color{1.0};                  // linear RGB
+  double intensity = 1.0;
+  SourceLocation where;
+};
+
+struct ImageDesc {
+  int width = 640;
+  int height = 480;
+};
+
+struct SceneDesc {
+  int format = kSceneFormat;
+  ImageDesc image;
+  Vec3<double> background{0.0};  // linear RGB
+  double backgroundAlpha = 0.0;  // key `background_alpha`
+  CameraDesc camera;
+  std::vector<LightDesc> lights{LightDesc{}};
+  std::vector<NamedMaterialDesc> materials;  // in file order
+  std::vector<ObjectDesc> objects;
+
+  std::string file;  // the name the loader was given, as its messages spell it
+
+  // Where each value the loader read came from, by dotted key path: `image.width`,
+  // `objects[0].freeform.perturbations[1].factor`, `camera.position[2]`. Maps and lists have an
+  // entry too. Defaulted values have none.
+  std::map<std::string, SourceLocation> locations;
+
+  // The location of `path`, else of its nearest ancestor that the file gave, else the file alone.
+  SourceLocation LocationOf(std::string path) const {
+    for (;;) {
+      if (auto it = locations.find(path); it != locations.end()) return it->second;
+      const std::size_t cut = path.find_last_of(".[");
+      if (cut == std::string::npos || cut == 0) break;
+      path.resize(cut);
+    }
+    return {file, 0, 0};
+  }
+};
+
+}  // namespace fm

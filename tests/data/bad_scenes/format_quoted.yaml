@@ -1,0 +1,4 @@
+format: "1"
+objects:
+  - freeform:
+      base: {shape: sphere, radius: 1}

@@ -1,0 +1,5 @@
+format: 1
+objects:
+  - material: red
+    freeform:
+      base: {shape: sphere, radius: 1}

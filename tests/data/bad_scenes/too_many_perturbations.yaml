@@ -1,0 +1,71 @@
+# One more perturbation than core's kMaxPerturbations (64).
+format: 1
+objects:
+  - freeform:
+      base: {shape: sphere, radius: 1}
+      perturbations:
+        - {shape: sphere, center: [-0.96, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.93, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.9, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.87, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.84, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.81, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.78, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.75, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.72, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.69, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.66, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.63, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.6, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.57, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.54, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.51, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.48, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.45, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.42, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.39, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.36, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.33, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.3, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.27, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.24, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.21, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.18, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.15, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.12, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.09, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.06, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [-0.03, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.03, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.06, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.09, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.12, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.15, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.18, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.21, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.24, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.27, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.3, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.33, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.36, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.39, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.42, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.45, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.48, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.51, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.54, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.57, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.6, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.63, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.66, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.69, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.72, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.75, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.78, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.81, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.84, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.87, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.9, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.93, 0, 0], radius: 0.01, factor: -1}
+        - {shape: sphere, center: [0.96, 0, 0], radius: 0.01, factor: -1}

@@ -1,0 +1,64 @@
+// march against exact on the example clips. A pixel disagrees when one method finds a surface and
+// the other does not, or both do at depths more than 1e-4 (relative) apart. The share is
+// reported; with the default settings it is at most 0.1%.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "render_cpu/renderer.h"
+#include "render_test_util.h"
+
+namespace fm {
+namespace {
+
+struct Agreement {
+  std::size_t disagree = 0, hits = 0, pixels = 0;
+  double maxDepthError = 0;  // over pixels where both hit
+};
+
+Agreement Compare(const SceneData& scene, const MarchSettings& march) {
+  RenderSettings s;
+  s.width = 192;
+  s.height = 108;
+  s.depth = true;
+  const FrameBuffers exact = RenderFrame(scene, s);
+  s.trace.method = Method::March;
+  s.trace.march = march;
+  const FrameBuffers marched = RenderFrame(scene, s);
+  Agreement a;
+  a.pixels = exact.depth.size();
+  for (std::size_t p = 0; p < exact.depth.size(); ++p) {
+    const double te = exact.depth[p], tm = marched.depth[p];
+    const bool he = std::isfinite(te), hm = std::isfinite(tm);
+    a.hits += he;
+    if (he && hm) a.maxDepthError = std::max(a.maxDepthError, std::abs(te - tm));
+    if (he != hm || (he && std::abs(te - tm) > 1e-4 * te)) ++a.disagree;
+  }
+  return a;
+}
+
+TEST(MarchAccuracy, DefaultSettingsDisagreeWithExactOnAtMostOnePixelInAThousand) {
+  for (const std::string& clip : test::ClipFiles()) {
+    const Agreement a = Compare(test::LoadClip(clip), MarchSettings{});
+    const double share = double(a.disagree) / double(a.pixels);
+    std::printf("%s: %zu of %zu pixels disagree (%.4f%%), %zu hits, max depth error %.3g\n",
+                clip.c_str(), a.disagree, a.pixels, 100 * share, a.hits, a.maxDepthError);
+    EXPECT_LE(share, 0.001) << clip;
+  }
+}
+
+TEST(MarchAccuracy, CoarseStepsAreCaughtByTheComparison) {
+  // With 6 steps marching skips perturbations on the 32-perturbation clip and lands on the
+  // surface behind them: the comparison must see it.
+  MarchSettings coarse;
+  coarse.steps = 6;
+  const Agreement a = Compare(test::LoadClip("clips/ellipsoid_32_perturbations.yaml"), coarse);
+  std::printf("6 steps: %zu of %zu pixels disagree, max depth error %.3g\n", a.disagree, a.pixels,
+              a.maxDepthError);
+  EXPECT_GT(a.disagree, a.pixels / 1000);
+  EXPECT_GT(a.maxDepthError, 0.05);
+}
+
+}  // namespace
+}  // namespace fm

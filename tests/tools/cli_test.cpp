@@ -1,0 +1,357 @@
+// Runs the built freemorph command on scenes written to a temporary directory and checks exit
+// codes, output and which files appear.
+#include <OpenImageIO/imageio.h>
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/tools/temp_dir.h"
+#include "tools/io/frame_hash.h"
+
+namespace fm {
+namespace {
+
+using test::ReadText;
+using test::TempDir;
+using test::WriteText;
+using Names = std::vector<std::string>;
+
+const char kGoodScene[] =
+    "format: 1\n"
+    "objects:\n"
+    "  - freeform:\n"
+    "      base: [-1, -1, -1, 0, 0, 0, 0, 0, 0, 1]\n";
+
+// Two problems: an unknown key on line 2, a base with nine coefficients on line 5.
+const char kBadScene[] =
+    "format: 1\n"
+    "no_such_key: 3\n"
+    "objects:\n"
+    "  - freeform:\n"
+    "      base: [-1, -1, -1, 0, 0, 0, 0, 0, 0]\n";
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+// Appends s to a shell command as one single-quoted word.
+void AppendQuoted(std::string& command, const std::string& s) {
+  command += '\'';
+  for (char c : s) {
+    if (c == '\'')
+      command += "'\\''";
+    else
+      command += c;
+  }
+  command += '\'';
+}
+
+// Scene files and outputs live in dir/work, the command's working directory; its streams are
+// captured beside it so they never show up in a listing of dir/work.
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::filesystem::create_directory(dir / "work");
+    WriteText(Work("good.yaml"), kGoodScene);
+    WriteText(Work("bad.yaml"), kBadScene);
+  }
+
+  std::filesystem::path Work(const std::string& name) const { return dir / "work" / name; }
+  Names WorkNames() const { return dir.Names("work"); }
+
+  Result Run(const std::vector<std::string>& args) const {
+    std::string command = "cd ";
+    AppendQuoted(command, (dir / "work").string());
+    command += " && ";
+    AppendQuoted(command, FM_FREEMORPH_EXE);
+    for (const std::string& a : args) {
+      command += ' ';
+      AppendQuoted(command, a);
+    }
+    command += " >";
+    AppendQuoted(command, (dir / "stdout").string());
+    command += " 2>";
+    AppendQuoted(command, (dir / "stderr").string());
+    const int status = std::system(command.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = ReadText(dir / "stdout");
+    r.err = ReadText(dir / "stderr");
+    return r;
+  }
+
+  TempDir dir;
+};
+
+// Width, height, channels and 8-bit pixels of an image.
+struct Image {
+  int width = 0, height = 0, channels = 0;
+  std::vector<std::uint8_t> pixels;
+};
+
+Image ReadImage(const std::filesystem::path& path) {
+  Image img;
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) {
+    ADD_FAILURE() << "cannot open " << path << ": " << OIIO::geterror();
+    return img;
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  img.width = spec.width;
+  img.height = spec.height;
+  img.channels = spec.nchannels;
+  img.pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
+  EXPECT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, img.pixels.data()));
+  return img;
+}
+
+std::vector<std::string> ChannelNames(const std::filesystem::path& path) {
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) return {};
+  return in->spec().channelnames;
+}
+
+bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST_F(Cli, NoArgumentsIsAUsageError) {
+  const Result r = Run({});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(Contains(r.err, "missing command")) << r.err;
+}
+
+TEST_F(Cli, UnknownCommandIsAUsageError) {
+  EXPECT_EQ(Run({"paint", "good.yaml"}).code, 2);
+  EXPECT_EQ(Run({"--frobnicate"}).code, 2);
+}
+
+TEST_F(Cli, UnknownFlagIsAUsageErrorAndWritesNothing) {
+  const Result r = Run({"render", "good.yaml", "--bogus"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(Contains(r.err, "--bogus")) << r.err;
+  EXPECT_EQ(WorkNames(), (Names{"bad.yaml", "good.yaml"}));
+}
+
+TEST_F(Cli, BadValuesAreUsageErrors) {
+  const std::vector<std::vector<std::string>> cases = {{"--size", "0x5"},
+                                                       {"--size", "32"},
+                                                       {"--size", "32x-1"},
+                                                       {"--size", "x"},
+                                                       {"--threads", "-1"},
+                                                       {"--threads", "two"},
+                                                       {"--tile", "0"},
+                                                       {"--steps", "0"},
+                                                       {"--bisections", "-1"},
+                                                       {"--method", "fast"},
+                                                       {"--precision", "half"},
+                                                       {"-o", "out.bmp"},
+                                                       {"--aov", "aov.png"},
+                                                       {"-o", "same.exr", "--aov", "same.exr"},
+                                                       {"--md5=yes"},
+                                                       {"--size"},
+                                                       {"--steps", "1", "--steps", "2"},
+                                                       {"bad.yaml"}};
+  for (const std::vector<std::string>& extra : cases) {
+    std::vector<std::string> args = {"render", "good.yaml"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Result r = Run(args);
+    EXPECT_EQ(r.code, 2) << extra.front() << ": " << r.err;
+    EXPECT_FALSE(r.err.empty());
+  }
+  EXPECT_EQ(Run({"render"}).code, 2);
+  EXPECT_EQ(Run({"validate"}).code, 2);
+  EXPECT_EQ(Run({"info", "good.yaml", "--size", "4x4"}).code, 2);
+  EXPECT_EQ(WorkNames(), (Names{"bad.yaml", "good.yaml"}));
+}
+
+TEST_F(Cli, InvalidSceneReportsEveryProblemAndWritesNothing) {
+  const Result r = Run({"render", "bad.yaml", "-o", "out.png", "--aov", "out.exr"});
+  EXPECT_EQ(r.code, 3);
+  EXPECT_TRUE(Contains(r.err, "bad.yaml:2:")) << r.err;
+  EXPECT_TRUE(Contains(r.err, "bad.yaml:5:")) << r.err;
+  EXPECT_TRUE(Contains(r.err, "no_such_key")) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(WorkNames(), (Names{"bad.yaml", "good.yaml"}));
+}
+
+TEST_F(Cli, FailedRunLeavesAnExistingOutputByteIdentical) {
+  WriteText(Work("out.png"), "an earlier image");
+  EXPECT_EQ(Run({"render", "bad.yaml", "-o", "out.png"}).code, 3);
+  EXPECT_EQ(Run({"render", "good.yaml", "-o", "out.png", "--size", "0x5"}).code, 2);
+  EXPECT_EQ(ReadText(Work("out.png")), "an earlier image");
+  EXPECT_EQ(WorkNames(), (Names{"bad.yaml", "good.yaml", "out.png"}));
+}
+
+TEST_F(Cli, MissingSceneFileIsAnIoError) {
+  const Result r = Run({"render", "missing.yaml", "-o", "out.png"});
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_TRUE(Contains(r.err, "missing.yaml")) << r.err;
+  EXPECT_EQ(WorkNames(), (Names{"bad.yaml", "good.yaml"}));
+}
+
+TEST_F(Cli, UnwritableOutputIsAnIoError) {
+  WriteText(Work("blocker"), "x");
+  const Result r = Run({"render", "good.yaml", "-o", "blocker/out.png", "--size", "8x6"});
+  EXPECT_EQ(r.code, 4);
+  EXPECT_TRUE(Contains(r.err, "blocker/out.png")) << r.err;
+  EXPECT_EQ(ReadText(Work("blocker")), "x");
+}
+
+TEST_F(Cli, RendersAPngOfTheRequestedSize) {
+  const Result r = Run({"render", "good.yaml", "-o", "out.png", "--size", "32x24"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "wrote out.png\n");
+  const Image img = ReadImage(Work("out.png"));
+  EXPECT_EQ(img.width, 32);
+  EXPECT_EQ(img.height, 24);
+  EXPECT_EQ(img.channels, 3);
+  EXPECT_EQ(WorkNames(), (Names{"bad.yaml", "good.yaml", "out.png"}));
+}
+
+TEST_F(Cli, DefaultOutputIsTheSceneStemInTheWorkingDirectory) {
+  const Result r = Run({"render", "good.yaml", "--size", "8x6", "--quiet"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(ReadImage(Work("good.png")).width, 8);
+}
+
+TEST_F(Cli, Md5IsTheHashOfTheWrittenPixels) {
+  const Result r = Run({"render", "good.yaml", "--size", "16x12", "-o", "a.png", "--md5", "-q"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Image img = ReadImage(Work("a.png"));
+  EXPECT_EQ(r.out, "md5 " + Md5Hex(img.pixels.data(), img.pixels.size()) + "\n");
+}
+
+TEST_F(Cli, SameFrameWhateverThreadsAndTiles) {
+  const Result a = Run({"render", "good.yaml", "--size", "20x10", "-o", "a.png", "--md5",
+                        "--threads", "1", "--tile", "3"});
+  const Result b = Run({"render", "good.yaml", "--size", "20x10", "-o", "b.png", "--md5",
+                        "--threads=2", "--tile=64"});
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  EXPECT_EQ(a.out.substr(a.out.find("md5 ")), b.out.substr(b.out.find("md5 ")));
+}
+
+TEST_F(Cli, MarchAndFloatRender) {
+  const Result r = Run({"render", "good.yaml", "--size", "8x6", "-o", "m.png", "--method", "march",
+                        "--steps", "64", "--bisections", "10", "--precision", "float"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(ReadImage(Work("m.png")).height, 6);
+}
+
+TEST_F(Cli, AovWritesBothFilesWithDepthAndNormal) {
+  const Result r =
+      Run({"render", "good.yaml", "--size", "8x6", "-o", "img/a.png", "--aov", "img/a.exr"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "wrote img/a.png\nwrote img/a.exr\n");
+  EXPECT_EQ(ChannelNames(Work("img/a.exr")), (Names{"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z"}));
+  EXPECT_EQ(dir.Names("work/img"), (Names{"a.exr", "a.png"}));
+}
+
+TEST_F(Cli, AovAloneWritesNoBeauty) {
+  const Result r = Run({"render", "good.yaml", "--size", "8x6", "--aov", "only.exr"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out, "wrote only.exr\n");
+  EXPECT_EQ(WorkNames(), (Names{"bad.yaml", "good.yaml", "only.exr"}));
+}
+
+// The temporary files appear once the scene is loaded and the handler installed, before the
+// render starts: the moment to press Ctrl-C.
+TEST_F(Cli, InterruptCancelsWithStatus130AndWritesNothing) {
+  WriteText(Work("big.png"), "an earlier image");
+  const std::string exe = FM_FREEMORPH_EXE;
+  std::vector<std::string> args = {
+      exe, "render", Work("good.yaml").string(), "-q", "--size", "2000x1500", "--threads", "1"};
+  args.insert(args.end(), {"-o", Work("big.png").string(), "--aov", Work("big.exr").string()});
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, (dir / "stdout").c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, (dir / "stderr").c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (WorkNames().size() < 5 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_EQ(WorkNames().size(), 5u) << "no temporary files appeared";
+  kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(ReadText(dir / "stderr"), "freemorph: cancelled\n");
+  EXPECT_EQ(ReadText(Work("big.png")), "an earlier image");
+  EXPECT_EQ(WorkNames(), (Names{"bad.yaml", "big.png", "good.yaml"}));
+}
+
+TEST_F(Cli, ValidateGoodAndBad) {
+  const Result good = Run({"validate", "good.yaml"});
+  EXPECT_EQ(good.code, 0) << good.err;
+  EXPECT_EQ(good.out, "good.yaml: ok\n");
+  const Result bad = Run({"validate", "bad.yaml"});
+  EXPECT_EQ(bad.code, 3);
+  EXPECT_EQ(bad.out, "");
+  EXPECT_TRUE(Contains(bad.err, "bad.yaml:2:")) << bad.err;
+  EXPECT_TRUE(Contains(bad.err, "bad.yaml:5:")) << bad.err;
+}
+
+TEST_F(Cli, InfoDescribesTheScene) {
+  const Result r = Run({"info", "good.yaml"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, "scene: good.yaml\n")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "image: ")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "camera: ")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "objects: 1\n")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "0 perturbations, 10 coefficients, bounds ")) << r.out;
+  const std::string sizeLine = "description: " + std::to_string(sizeof kGoodScene - 1) +
+                               " bytes of scene file, 10 coefficients, 80 bytes as doubles\n";
+  EXPECT_TRUE(Contains(r.out, sizeLine)) << r.out;
+  EXPECT_EQ(Run({"info", "bad.yaml"}).code, 3);
+}
+
+TEST_F(Cli, HelpAndVersion) {
+  for (const std::vector<std::string>& args :
+       std::vector<std::vector<std::string>>{{"--help"}, {"-h"}, {"help"}}) {
+    const Result r = Run(args);
+    EXPECT_EQ(r.code, 0);
+    EXPECT_TRUE(Contains(r.out, "freemorph render SCENE")) << r.out;
+    EXPECT_TRUE(Contains(r.out, "130")) << r.out;
+  }
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"render", "--help"}, {"help", "render"}, {"render", "good.yaml", "--bogus", "-h"}}) {
+    const Result r = Run(args);
+    EXPECT_EQ(r.code, 0);
+    EXPECT_TRUE(Contains(r.out, "--aov PATH")) << r.out;
+  }
+  EXPECT_TRUE(Contains(Run({"validate", "--help"}).out, "usage: freemorph validate"));
+  EXPECT_TRUE(Contains(Run({"help", "info"}).out, "usage: freemorph info"));
+  EXPECT_EQ(Run({"help", "paint"}).code, 2);
+
+  const Result v = Run({"--version"});
+  EXPECT_EQ(v.code, 0);
+  EXPECT_EQ(v.out.rfind("freemorph ", 0), 0u) << v.out;
+  EXPECT_TRUE(Contains(v.out, "OpenImageIO ")) << v.out;
+  EXPECT_TRUE(Contains(v.out, "libavcodec ")) << v.out;
+  EXPECT_EQ(WorkNames(), (Names{"bad.yaml", "good.yaml"}));
+}
+
+}  // namespace
+}  // namespace fm
