@@ -8,7 +8,7 @@ camera: {type: perspective, position: [0, 0, 6], look_at: [0, 0, 0], up: [0, 1, 
 lights:
   - {type: directional, direction: [-0.3, -0.4, -1], color: [1, 1, 1], intensity: 1}
 materials:
-  glossy: {color: [0.8, 0.75, 0.2], ambient: 0.06, diffuse: 0.7, specular: 0.9, shininess: 90}
+  glossy: {color: [0.8, 0.75, 0.2], ambient: 0.06, diffuse: 0.7, specular: 0.9, shininess: 40}
 objects:
   - name: degree2
     material: glossy
@@ -17,7 +17,7 @@ objects:
       base: {shape: ellipsoid, center: [0, 0, 0], radii: [1, 0.9, 0.8]}
       degree: 2
       perturbations:
-        - {shape: sphere, center: [0.15, 0.2, 0.75], radius: 0.5, factor: 0.6}
+        - {shape: sphere, center: [0.5, 0.45, 0.55], radius: 0.5, factor: 1.2}
         - {shape: sphere, center: [-0.45, -0.35, 0.6], radius: 0.35, factor: -0.8}
   - name: degree3
     material: glossy
@@ -26,5 +26,5 @@ objects:
       base: {shape: ellipsoid, center: [0, 0, 0], radii: [1, 0.9, 0.8]}
       degree: 3
       perturbations:
-        - {shape: sphere, center: [0.15, 0.2, 0.75], radius: 0.5, factor: 0.6}
+        - {shape: sphere, center: [0.5, 0.45, 0.55], radius: 0.5, factor: 1.2}
         - {shape: sphere, center: [-0.45, -0.35, 0.6], radius: 0.35, factor: -0.8}
