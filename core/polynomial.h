@@ -130,6 +130,41 @@ template <class T> FM_CPU_GPU inline T RefineRoot(const Poly<T>& p, T lo, T hi) 
   return hi;
 }
 
+// Depth-first Bernstein subdivision: a stack of intervals of [0, 1] with the coefficients of the
+// polynomial on each. Popping returns the leftmost pending interval, so roots come in order.
+template <class T> struct BernsteinStack {
+  struct Node {
+    T lo, hi;
+    int depth;
+    T b[kMaxPolyDegree + 1];
+  };
+  Node nodes[std::numeric_limits<T>::digits + 2];
+  int top = 0;
+  int degree;
+
+  FM_CPU_GPU explicit BernsteinStack(const Poly<T>& p) : degree(p.degree) {
+    nodes[0].lo = T(0);
+    nodes[0].hi = T(1);
+    nodes[0].depth = 0;
+    PowerToBernstein(p, nodes[0].b);
+    top = 1;
+  }
+  FM_CPU_GPU bool Empty() const { return top == 0; }
+  FM_CPU_GPU Node Pop() { return nodes[--top]; }
+  // Pushes the halves of `node`, the left one on top.
+  FM_CPU_GPU void PushHalves(const Node& node) {
+    const T mid = T(0.5) * (node.lo + node.hi);
+    Node& r = nodes[top++];
+    Node& l = nodes[top++];
+    SplitBernstein(node.b, degree, l.b, r.b);
+    r.lo = mid;
+    r.hi = node.hi;
+    l.lo = node.lo;
+    l.hi = mid;
+    l.depth = r.depth = node.depth + 1;
+  }
+};
+
 template <class T> FM_CPU_GPU inline int SubdivisionDepthLimit() {
   return std::numeric_limits<T>::digits - 3;
 }
@@ -139,11 +174,6 @@ template <class T> FM_CPU_GPU inline int SubdivisionDepthLimit() {
 // root: an interval is dropped only when all its Bernstein coefficients are negative, which
 // proves p < 0 there.
 template <class T> FM_CPU_GPU inline bool FirstNonNegative(const Poly<T>& p, T& uHit) {
-  struct Node {
-    T lo, hi;
-    int depth;
-    T b[kMaxPolyDegree + 1];
-  };
   const int n = p.degree;
   if (p.c[0] >= T(0)) {
     uHit = T(0);
@@ -162,15 +192,9 @@ template <class T> FM_CPU_GPU inline bool FirstNonNegative(const Poly<T>& p, T& 
     return false;
   }
   const int maxDepth = SubdivisionDepthLimit<T>();
-  Node stack[std::numeric_limits<T>::digits + 2];
-  int top = 0;
-  stack[0].lo = T(0);
-  stack[0].hi = T(1);
-  stack[0].depth = 0;
-  PowerToBernstein(p, stack[0].b);
-  top = 1;
-  while (top > 0) {
-    Node& node = stack[--top];
+  BernsteinStack<T> stack(p);
+  while (!stack.Empty()) {
+    const typename BernsteinStack<T>::Node node = stack.Pop();
     T maxCoeff = node.b[0];
     for (int i = 1; i <= n; ++i) maxCoeff = Max(maxCoeff, node.b[i]);
     if (maxCoeff < T(0)) continue;
@@ -186,20 +210,7 @@ template <class T> FM_CPU_GPU inline bool FirstNonNegative(const Poly<T>& p, T& 
       uHit = T(0.5) * (node.lo + node.hi);
       return true;
     }
-    const T lo = node.lo, hi = node.hi, mid = T(0.5) * (node.lo + node.hi);
-    const int depth = node.depth + 1;
-    T left[kMaxPolyDegree + 1], right[kMaxPolyDegree + 1];
-    SplitBernstein(node.b, n, left, right);
-    Node& r = stack[top++];
-    r.lo = mid;
-    r.hi = hi;
-    r.depth = depth;
-    for (int i = 0; i <= n; ++i) r.b[i] = right[i];
-    Node& l = stack[top++];
-    l.lo = lo;
-    l.hi = mid;
-    l.depth = depth;
-    for (int i = 0; i <= n; ++i) l.b[i] = left[i];
+    stack.PushHalves(node);
   }
   return false;
 }
@@ -213,19 +224,10 @@ template <class T> struct RootInterval {
 // written; stops at maxOut.
 template <class T>
 FM_CPU_GPU inline int IsolateRoots(const Poly<T>& p, RootInterval<T>* out, int maxOut) {
-  struct Node {
-    T lo, hi;
-    int depth;
-    T b[kMaxPolyDegree + 1];
-  };
   const int n = p.degree;
   const int maxDepth = SubdivisionDepthLimit<T>();
-  Node stack[std::numeric_limits<T>::digits + 2];
-  int top = 1, found = 0;
-  stack[0].lo = T(0);
-  stack[0].hi = T(1);
-  stack[0].depth = 0;
-  PowerToBernstein(p, stack[0].b);
+  BernsteinStack<T> stack(p);
+  int found = 0;
   // Appends a root interval. A root exactly on a split point is seen by both halves: as an exact
   // zero at one's end and inside the other's unresolved interval; those merge into one.
   auto append = [&](T lo, T hi, bool isolated) {
@@ -241,8 +243,8 @@ FM_CPU_GPU inline int IsolateRoots(const Poly<T>& p, RootInterval<T>* out, int m
     }
     out[found++] = {lo, hi, isolated};
   };
-  while (top > 0 && found < maxOut) {
-    Node& node = stack[--top];
+  while (!stack.Empty() && found < maxOut) {
+    const typename BernsteinStack<T>::Node node = stack.Pop();
     // Zeros at the ends are roots; keep them out of the sign count by ignoring exact zeros.
     T nz[kMaxPolyDegree + 1];
     int m = 0;
@@ -260,20 +262,7 @@ FM_CPU_GPU inline int IsolateRoots(const Poly<T>& p, RootInterval<T>* out, int m
       if (node.depth >= maxDepth) {
         append(node.lo, node.hi, false);
       } else {
-        const T lo = node.lo, hi = node.hi, mid = T(0.5) * (node.lo + node.hi);
-        const int depth = node.depth + 1;
-        T left[kMaxPolyDegree + 1], right[kMaxPolyDegree + 1];
-        SplitBernstein(node.b, n, left, right);
-        Node& r = stack[top++];
-        r.lo = mid;
-        r.hi = hi;
-        r.depth = depth;
-        for (int i = 0; i <= n; ++i) r.b[i] = right[i];
-        Node& l = stack[top++];
-        l.lo = lo;
-        l.hi = mid;
-        l.depth = depth;
-        for (int i = 0; i <= n; ++i) l.b[i] = left[i];
+        stack.PushHalves(node);
         continue;
       }
     }

@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/tools/read_image.h"
 #include "tests/tools/temp_dir.h"
 #include "tools/io/frame_hash.h"
 
@@ -93,28 +94,6 @@ class Cli : public ::testing::Test {
 
   TempDir dir;
 };
-
-// Width, height, channels and 8-bit pixels of an image.
-struct Image {
-  int width = 0, height = 0, channels = 0;
-  std::vector<std::uint8_t> pixels;
-};
-
-Image ReadImage(const std::filesystem::path& path) {
-  Image img;
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) {
-    ADD_FAILURE() << "cannot open " << path << ": " << OIIO::geterror();
-    return img;
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  img.width = spec.width;
-  img.height = spec.height;
-  img.channels = spec.nchannels;
-  img.pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
-  EXPECT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, img.pixels.data()));
-  return img;
-}
 
 std::vector<std::string> ChannelNames(const std::filesystem::path& path) {
   auto in = OIIO::ImageInput::open(path.string());
@@ -213,10 +192,10 @@ TEST_F(Cli, RendersAPngOfTheRequestedSize) {
   const Result r = Run({"render", "good.yaml", "-o", "out.png", "--size", "32x24"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, "wrote out.png\n");
-  const Image img = ReadImage(Work("out.png"));
-  EXPECT_EQ(img.width, 32);
-  EXPECT_EQ(img.height, 24);
-  EXPECT_EQ(img.channels, 3);
+  const test::ReadBack img = test::ReadImage(Work("out.png"));
+  EXPECT_EQ(img.spec.width, 32);
+  EXPECT_EQ(img.spec.height, 24);
+  EXPECT_EQ(img.spec.nchannels, 3);
   EXPECT_EQ(WorkNames(), (Names{"bad.yaml", "good.yaml", "out.png"}));
 }
 
@@ -224,14 +203,14 @@ TEST_F(Cli, DefaultOutputIsTheSceneStemInTheWorkingDirectory) {
   const Result r = Run({"render", "good.yaml", "--size", "8x6", "--quiet"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(ReadImage(Work("good.png")).width, 8);
+  EXPECT_EQ(test::ReadImage(Work("good.png")).spec.width, 8);
 }
 
 TEST_F(Cli, Md5IsTheHashOfTheWrittenPixels) {
   const Result r = Run({"render", "good.yaml", "--size", "16x12", "-o", "a.png", "--md5", "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
-  const Image img = ReadImage(Work("a.png"));
-  EXPECT_EQ(r.out, "md5 " + Md5Hex(img.pixels.data(), img.pixels.size()) + "\n");
+  const test::ReadBack img = test::ReadImage(Work("a.png"));
+  EXPECT_EQ(r.out, "md5 " + Md5Hex(img.bytes.data(), img.bytes.size()) + "\n");
 }
 
 TEST_F(Cli, SameFrameWhateverThreadsAndTiles) {
@@ -248,7 +227,7 @@ TEST_F(Cli, MarchAndFloatRender) {
   const Result r = Run({"render", "good.yaml", "--size", "8x6", "-o", "m.png", "--method", "march",
                         "--steps", "64", "--bisections", "10", "--precision", "float"});
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(ReadImage(Work("m.png")).height, 6);
+  EXPECT_EQ(test::ReadImage(Work("m.png")).spec.height, 6);
 }
 
 TEST_F(Cli, AovWritesBothFilesWithDepthAndNormal) {

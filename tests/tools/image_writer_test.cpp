@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "tests/tools/read_image.h"
 #include "tests/tools/temp_dir.h"
 
 namespace fm {
@@ -32,35 +33,8 @@ FrameBuffers SyntheticFrame(bool depth, bool normal) {
   return f;
 }
 
-struct ReadBack {
-  OIIO::ImageSpec spec;
-  std::string format;
-  std::vector<float> floats;
-  std::vector<std::uint8_t> bytes;
-};
-
-ReadBack Read(const std::filesystem::path& path) {
-  ReadBack r;
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) {
-    ADD_FAILURE() << "cannot open " << path << ": " << OIIO::geterror();
-    return r;
-  }
-  r.spec = in->spec();
-  r.format = in->format_name();
-  const std::size_t values = std::size_t(r.spec.width) * r.spec.height * r.spec.nchannels;
-  if (r.spec.format == OIIO::TypeDesc::UINT8) {
-    r.bytes.resize(values);
-    EXPECT_TRUE(in->read_image(0, 0, 0, r.spec.nchannels, OIIO::TypeDesc::UINT8, r.bytes.data()))
-        << in->geterror();
-  } else {
-    r.floats.resize(values);
-    EXPECT_TRUE(in->read_image(0, 0, 0, r.spec.nchannels, OIIO::TypeDesc::FLOAT, r.floats.data()))
-        << in->geterror();
-  }
-  in->close();
-  return r;
-}
+using test::ReadBack;
+ReadBack Read(const std::filesystem::path& path) { return test::ReadImage(path); }
 
 TEST(BeautyFormatFor, ByExtensionInAnyCase) {
   EXPECT_EQ(BeautyFormatFor("a/b.png"), ImageFormat::Png);
