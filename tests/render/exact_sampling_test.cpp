@@ -1,0 +1,81 @@
+// exact against dense brute-force sampling, pixel by pixel, on every example clip: no pixel where
+// sampling finds a surface and exact does not, and where both do, exact's depth lies between the
+// last negative and the first non-negative sample. Rays whose largest sampled F' is within
+// rounding of 0 graze a silhouette the sampling cannot resolve and are skipped.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/render_pixel.h"
+#include "render_test_util.h"
+
+namespace fm {
+namespace {
+
+constexpr int kSamples = 10000;
+
+struct Sampled {
+  bool hit = false;
+  double t = Infinity<double>();
+  double tBefore = 0;  // the last sample before t, where F' < 0
+  double peak = -Infinity<double>();
+};
+
+Sampled SampleObject(const FreeFormView<double>& ff, const Ray<double>& ray) {
+  Sampled s;
+  double t0 = 0, t1 = Infinity<double>();
+  if (!ClipRayToBox(ff.bounds, ray.origin, ray.direction, t0, t1)) return s;
+  double prev = t0;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double t = t0 + (t1 - t0) * i / kSamples;
+    const double f = FreeFormValue(ff, ray.origin + t * ray.direction);
+    s.peak = std::max(s.peak, f);
+    if (f >= 0 && !s.hit) {
+      s.hit = true;
+      s.t = t;
+      s.tBefore = prev;
+    }
+    prev = t;
+  }
+  return s;
+}
+
+TEST(ExactAgainstSampling, NoPixelWhereSamplingFindsASurfaceThatExactMisses) {
+  for (const std::string& clip : test::ClipFiles()) {
+    SceneData scene = test::LoadClip(clip);
+    scene.camera.width = 48;
+    scene.camera.height = 36;
+    const FlatScene<double> flat(scene);
+    const SceneView<double>& view = flat.View();
+    int compared = 0, exactOnly = 0;
+    for (int j = 0; j < 36; ++j) {
+      for (int i = 0; i < 48; ++i) {
+        const Ray<double> ray = CameraRay(view.camera, i, j);
+        for (int k = 0; k < view.objectCount; ++k) {
+          const FreeFormView<double>& ff = view.objects[k];
+          const Sampled s = SampleObject(ff, ray);
+          double t;
+          const bool hit = IntersectExact(ff, ray.origin, ray.direction, 0.0,
+                                          Infinity<double>(), t);
+          if (std::abs(s.peak) < 1e-9) continue;
+          ++compared;
+          if (s.hit) {
+            ASSERT_TRUE(hit) << clip << " pixel (" << i << ", " << j << ") object " << k
+                             << ": sampling finds F' >= 0 at t = " << s.t;
+            EXPECT_LE(t, s.t + 1e-12) << clip << " pixel (" << i << ", " << j << ")";
+            EXPECT_GE(t, s.tBefore - 1e-12) << clip << " pixel (" << i << ", " << j << ")";
+          } else if (hit) {
+            ++exactOnly;  // a crossing narrower than the sample spacing
+          }
+        }
+      }
+    }
+    std::printf("%s: %d rays compared, %d found only by exact\n", clip.c_str(), compared,
+                exactOnly);
+    EXPECT_GT(compared, 48 * 36 / 2);
+  }
+}
+
+}  // namespace
+}  // namespace fm
