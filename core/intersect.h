@@ -2,6 +2,7 @@
 // Ray–free-form intersection: the first entry into the solid {F' >= 0} along o + t d, t in
 // [tMin, tMax]. `exact` isolates roots on the polynomial pieces; `march` is the seed's uniform
 // stepping with bisection.
+#include "morph.h"
 #include "polynomial.h"
 
 namespace fm {
@@ -17,6 +18,19 @@ struct TraceSettings {
   Method method = Method::Exact;
   MarchSettings march;
 };
+
+// Sorts a short array in place (insertion sort: no allocation, same order on every device).
+template <class T> FM_CPU_GPU inline void SortAscending(T* v, int n) {
+  for (int i = 1; i < n; ++i) {
+    const T x = v[i];
+    int j = i - 1;
+    while (j >= 0 && v[j] > x) {
+      v[j + 1] = v[j];
+      --j;
+    }
+    v[j + 1] = x;
+  }
+}
 
 // Along the ray every quadric is a quadratic in t; the free form is F(t) + Σ f_i max(Q_i(t),0)^k.
 template <class T> struct RayRestriction {
@@ -44,84 +58,117 @@ template <class T> struct RayRestriction {
     }
     return value;
   }
+
+  // Breaks: roots of the base (its sign is then constant on a piece) and of every Q_i (the set
+  // of active perturbations is then constant on a piece), strictly inside (tMin, tMax).
+  FM_CPU_GPU int AddBreaks(T* breaks, int n, T tMin, T tMax) const {
+    auto add = [&](const Quadratic<T>& q) {
+      T r0, r1;
+      const int roots = SolveQuadratic(q.a, q.b, q.c, r0, r1);
+      if (roots >= 1 && r0 > tMin && r0 < tMax) breaks[n++] = r0;
+      if (roots >= 2 && r1 > tMin && r1 < tMax && r1 != r0) breaks[n++] = r1;
+    };
+    add(base);
+    for (int i = 0; i < count; ++i) add(perturbation[i]);
+    return n;
+  }
+
+  // Which perturbations are active on a piece (no break inside) around `mid`, and whether the
+  // piece may hold solid at all: outside {F >= 0} and every active positive perturbation,
+  // F' <= F < 0.
+  FM_CPU_GPU bool Candidate(T mid, bool* active) const {
+    bool candidate = base(mid) >= T(0);
+    for (int i = 0; i < count; ++i) {
+      active[i] = perturbation[i](mid) > T(0);
+      candidate |= active[i] && factor[i] > T(0);
+    }
+    return candidate;
+  }
+
+  // p += weight · (the piece on [ta, tb] as a polynomial in u = (t - ta)/(tb - ta)).
+  FM_CPU_GPU void AddPiece(T ta, T tb, const bool* active, T weight, Poly<T>& p) const {
+    const T h = tb - ta;
+    auto local = [&](const Quadratic<T>& q, T& c0, T& c1, T& c2) {
+      c0 = q(ta);
+      c1 = (T(2) * q.a * ta + q.b) * h;
+      c2 = q.a * h * h;
+    };
+    T c0, c1, c2;
+    local(base, c0, c1, c2);
+    AddScaledQuadraticPower(p, c0, c1, c2, 1, weight);
+    for (int i = 0; i < count; ++i) {
+      if (!active[i]) continue;
+      local(perturbation[i], c0, c1, c2);
+      AddScaledQuadraticPower(p, c0, c1, c2, degree, weight * factor[i]);
+    }
+  }
+
+  // The piece on [ta, tb], or false when it provably holds no solid.
+  FM_CPU_GPU bool Piece(T ta, T tb, Poly<T>& p) const {
+    bool active[kMaxPerturbations];
+    if (!Candidate(T(0.5) * (ta + tb), active)) return false;
+    p.degree = 0;
+    p.c[0] = T(0);
+    AddPiece(ta, tb, active, T(1), p);
+    return true;
+  }
+
+  // Whether F' may be >= 0 at t: false is a proof that it is not.
+  FM_CPU_GPU bool MayBeInside(T t) const { return base(t) >= T(0) && (*this)(t) >= T(0); }
 };
 
-// Sorts a short array in place (insertion sort: no allocation, same order on every device).
-template <class T> FM_CPU_GPU inline void SortAscending(T* v, int n) {
-  for (int i = 1; i < n; ++i) {
-    const T x = v[i];
-    int j = i - 1;
-    while (j >= 0 && v[j] > x) {
-      v[j + 1] = v[j];
-      --j;
-    }
-    v[j + 1] = x;
-  }
-}
+// A function morph along the ray: (1 − s)·F_from(t) + s·F_to(t) with s in (0, 1), again
+// piecewise polynomial. It can be >= 0 only where one of the two can.
+template <class T> struct MorphRestriction {
+  RayRestriction<T> from, to;
+  T s;
 
-// The piece of the restriction on [ta, tb] as a polynomial in u = (t - ta)/(tb - ta), with the
-// perturbations active at the piece's midpoint.
-template <class T>
-FM_CPU_GPU inline Poly<T> PieceOnInterval(const RayRestriction<T>& r, const bool* active, T ta,
-                                          T tb) {
-  const T h = tb - ta;
-  auto local = [&](const Quadratic<T>& q, T& c0, T& c1, T& c2) {
-    c0 = q(ta);
-    c1 = (T(2) * q.a * ta + q.b) * h;
-    c2 = q.a * h * h;
-  };
-  T c0, c1, c2;
-  local(r.base, c0, c1, c2);
-  Poly<T> p = MakePoly(c0, c1, c2);
-  for (int i = 0; i < r.count; ++i) {
-    if (!active[i]) continue;
-    local(r.perturbation[i], c0, c1, c2);
-    AddScaledQuadraticPower(p, c0, c1, c2, r.degree, r.factor[i]);
-  }
-  return p;
-}
+  FM_CPU_GPU T operator()(T t) const { return (T(1) - s) * from(t) + s * to(t); }
 
-template <class T>
-FM_CPU_GPU inline bool IntersectExact(const FreeFormView<T>& ff, Vec3<T> o, Vec3<T> d, T tMin,
-                                      T tMax, T& tHit) {
-  if (!ClipRayToBox(ff.bounds, o, d, tMin, tMax)) return false;
-  RayRestriction<T> r;
-  r.Set(ff, o, d);
-  // Breaks: roots of the base (its sign is then constant on a piece) and of every Q_i (the set
-  // of active perturbations is then constant on a piece).
-  T breaks[2 * kMaxPerturbations + 2];
-  int breakCount = 0;
-  auto addRoots = [&](const Quadratic<T>& q) {
-    T r0, r1;
-    const int n = SolveQuadratic(q.a, q.b, q.c, r0, r1);
-    if (n >= 1 && r0 > tMin && r0 < tMax) breaks[breakCount++] = r0;
-    if (n >= 2 && r1 > tMin && r1 < tMax && r1 != r0) breaks[breakCount++] = r1;
-  };
-  addRoots(r.base);
-  for (int i = 0; i < r.count; ++i) addRoots(r.perturbation[i]);
+  FM_CPU_GPU int AddBreaks(T* breaks, int n, T tMin, T tMax) const {
+    return to.AddBreaks(breaks, from.AddBreaks(breaks, n, tMin, tMax), tMin, tMax);
+  }
+
+  FM_CPU_GPU bool Piece(T ta, T tb, Poly<T>& p) const {
+    const T mid = T(0.5) * (ta + tb);
+    bool activeFrom[kMaxPerturbations], activeTo[kMaxPerturbations];
+    const bool a = from.Candidate(mid, activeFrom);
+    const bool b = to.Candidate(mid, activeTo);
+    if (!a && !b) return false;
+    p.degree = 0;
+    p.c[0] = T(0);
+    from.AddPiece(ta, tb, activeFrom, T(1) - s, p);
+    to.AddPiece(ta, tb, activeTo, s, p);
+    return true;
+  }
+
+  FM_CPU_GPU bool MayBeInside(T t) const { return (*this)(t) >= T(0); }
+};
+
+// Most breaks any restriction can produce: both sides of a morph, base and perturbations, two
+// roots each, plus the span's end.
+inline constexpr int kMaxBreaks = 2 * (2 * (kMaxPerturbations + 1)) + 1;
+
+// The first entry into {R >= 0} on [tMin, tMax], piece by piece: skip pieces that provably hold
+// no solid, isolate the first root on the others.
+template <class T, class Restriction>
+FM_CPU_GPU inline bool FirstEntryExact(const Restriction& r, T tMin, T tMax, T& tHit) {
+  T breaks[kMaxBreaks];
+  int breakCount = r.AddBreaks(breaks, 0, tMin, tMax);
   SortAscending(breaks, breakCount);
   breaks[breakCount++] = tMax;
-
-  bool active[kMaxPerturbations];
   T ta = tMin;
   for (int b = 0; b < breakCount; ++b) {
     const T tb = breaks[b];
     if (!(tb > ta)) continue;
-    const T mid = T(0.5) * (ta + tb);
-    // Outside {F >= 0} and every active positive perturbation, F' <= F < 0: nothing to find.
-    bool candidate = r.base(mid) >= T(0);
-    for (int i = 0; i < r.count; ++i) {
-      active[i] = r.perturbation[i](mid) > T(0);
-      candidate |= active[i] && r.factor[i] > T(0);
-    }
-    if (candidate) {
-      const Poly<T> p = PieceOnInterval(r, active, ta, tb);
+    Poly<T> p;
+    if (r.Piece(ta, tb, p)) {
       T u;
       if (FirstNonNegative(p, u)) {
         tHit = ta + u * (tb - ta);
         return true;
       }
-    } else if (r.base(ta) >= T(0) && r(ta) >= T(0)) {  // a touch at a break, e.g. a tangent ray
+    } else if (r.MayBeInside(ta)) {  // a touch at a break, e.g. a tangent ray
       tHit = ta;
       return true;
     }
@@ -130,12 +177,11 @@ FM_CPU_GPU inline bool IntersectExact(const FreeFormView<T>& ff, Vec3<T> o, Vec3
   return false;
 }
 
-template <class T>
-FM_CPU_GPU inline bool IntersectMarch(const FreeFormView<T>& ff, Vec3<T> o, Vec3<T> d, T tMin,
-                                      T tMax, const MarchSettings& s, T& tHit) {
-  if (!ClipRayToBox(ff.bounds, o, d, tMin, tMax)) return false;
-  RayRestriction<T> r;
-  r.Set(ff, o, d);
+// The seed's search: uniform samples over [tMin, tMax], then bisection of the first bracket
+// whose upper end is >= 0.
+template <class T, class Restriction>
+FM_CPU_GPU inline bool FirstEntryMarch(const Restriction& r, T tMin, T tMax,
+                                       const MarchSettings& s, T& tHit) {
   T prev = tMin;
   if (r(prev) >= T(0)) {
     tHit = prev;
@@ -160,10 +206,43 @@ FM_CPU_GPU inline bool IntersectMarch(const FreeFormView<T>& ff, Vec3<T> o, Vec3
 }
 
 template <class T>
+FM_CPU_GPU inline bool IntersectExact(const FreeFormView<T>& ff, Vec3<T> o, Vec3<T> d, T tMin,
+                                      T tMax, T& tHit) {
+  if (!ClipRayToBox(ff.bounds, o, d, tMin, tMax)) return false;
+  RayRestriction<T> r;
+  r.Set(ff, o, d);
+  return FirstEntryExact(r, tMin, tMax, tHit);
+}
+
+template <class T>
+FM_CPU_GPU inline bool IntersectMarch(const FreeFormView<T>& ff, Vec3<T> o, Vec3<T> d, T tMin,
+                                      T tMax, const MarchSettings& s, T& tHit) {
+  if (!ClipRayToBox(ff.bounds, o, d, tMin, tMax)) return false;
+  RayRestriction<T> r;
+  r.Set(ff, o, d);
+  return FirstEntryMarch(r, tMin, tMax, s, tHit);
+}
+
+template <class T>
 FM_CPU_GPU inline bool Intersect(const FreeFormView<T>& ff, const TraceSettings& s, Vec3<T> o,
                                  Vec3<T> d, T tMin, T tMax, T& tHit) {
   if (s.method == Method::March) return IntersectMarch(ff, o, d, tMin, tMax, s.march, tHit);
   return IntersectExact(ff, o, d, tMin, tMax, tHit);
+}
+
+// A morph at s = 0 or s = 1 is exactly one of its ends, bit for bit: it is traced as that end.
+template <class T>
+FM_CPU_GPU inline bool Intersect(const MorphView<T>& m, const TraceSettings& s, Vec3<T> o,
+                                 Vec3<T> d, T tMin, T tMax, T& tHit) {
+  if (m.s == T(0)) return Intersect(m.from, s, o, d, tMin, tMax, tHit);
+  if (m.s == T(1)) return Intersect(m.to, s, o, d, tMin, tMax, tHit);
+  if (!ClipRayToBox(m.bounds, o, d, tMin, tMax)) return false;
+  MorphRestriction<T> r;
+  r.from.Set(m.from, o, d);
+  r.to.Set(m.to, o, d);
+  r.s = m.s;
+  if (s.method == Method::March) return FirstEntryMarch(r, tMin, tMax, s.march, tHit);
+  return FirstEntryExact(r, tMin, tMax, tHit);
 }
 
 }  // namespace fm

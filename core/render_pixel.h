@@ -21,15 +21,24 @@ template <class T>
 FM_CPU_GPU inline PixelResult<T> RenderPixel(const SceneView<T>& scene, const TraceSettings& ts,
                                              int i, int j) {
   const Ray<T> ray = CameraRay(scene.camera, i, j);
+  // Free forms first, then morphs; only a strictly nearer hit replaces the current one, so ties
+  // go to the earlier object.
   T nearest = Infinity<T>();
   int hitObject = -1;
   for (int k = 0; k < scene.objectCount; ++k) {
     T t;
-    // Only a strictly nearer hit replaces the current one, so ties go to the earlier object.
     if (Intersect(scene.objects[k], ts, ray.origin, ray.direction, T(0), nearest, t) &&
         (hitObject < 0 || t < nearest)) {
       nearest = t;
       hitObject = k;
+    }
+  }
+  for (int k = 0; k < scene.morphCount; ++k) {
+    T t;
+    if (Intersect(scene.morphs[k], ts, ray.origin, ray.direction, T(0), nearest, t) &&
+        (hitObject < 0 || t < nearest)) {
+      nearest = t;
+      hitObject = scene.objectCount + k;
     }
   }
   PixelResult<T> out;
@@ -41,11 +50,19 @@ FM_CPU_GPU inline PixelResult<T> RenderPixel(const SceneView<T>& scene, const Tr
     out.object = -1;
     return out;
   }
-  const FreeFormView<T>& ff = scene.objects[hitObject];
   const Vec3<T> p = ray.origin + nearest * ray.direction;
-  const Vec3<T> n = OutwardNormal(ff, p);
-  out.color = ShadeBlinnPhong(scene.materials[ff.material], scene.lights, scene.lightCount, p, n,
-                              -ray.direction);
+  Vec3<T> n;
+  MaterialView<T> material;
+  if (hitObject < scene.objectCount) {
+    const FreeFormView<T>& ff = scene.objects[hitObject];
+    n = OutwardNormal(ff, p);
+    material = scene.materials[ff.material];
+  } else {
+    const MorphView<T>& m = scene.morphs[hitObject - scene.objectCount];
+    n = OutwardNormal(m, p);
+    material = MorphMaterial(m, scene.materials);
+  }
+  out.color = ShadeBlinnPhong(material, scene.lights, scene.lightCount, p, n, -ray.direction);
   out.alpha = T(1);
   out.depth = nearest;
   out.normal = n;

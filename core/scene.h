@@ -17,6 +17,14 @@ struct FreeFormData {
   int material = 0;
 };
 
+// A function morph (seed §7): the solid of (1 − s)·F_from + s·F_to. At s = 0 and s = 1 it renders
+// exactly as `from` and `to` alone; materials blend with the same weight.
+struct MorphData {
+  std::string name;
+  FreeFormData from, to;
+  double s = 0.0;
+};
+
 struct SceneData {
   int width = 640, height = 480;
   Vec3<double> background{0.0};
@@ -24,7 +32,8 @@ struct SceneData {
   CameraView<double> camera;
   std::vector<LightView<double>> lights;
   std::vector<MaterialView<double>> materials;
-  std::vector<FreeFormData> objects;
+  std::vector<FreeFormData> objects;  // rendered first, in order
+  std::vector<MorphData> morphs;     // then these
 };
 
 // The scene in precision T as flat arrays, and the SceneView over them. Holds the storage the
@@ -32,22 +41,39 @@ struct SceneData {
 template <class T> class FlatScene {
  public:
   explicit FlatScene(const SceneData& scene) {
-    for (const FreeFormData& ff : scene.objects)
+    // All perturbations first: the views point into this vector, which must not grow after.
+    auto append = [&](const FreeFormData& ff) {
       for (const Perturbation<double>& p : ff.perturbations)
         perturbations_.push_back(p.template Cast<T>());
+    };
+    for (const FreeFormData& ff : scene.objects) append(ff);
+    for (const MorphData& m : scene.morphs) {
+      append(m.from);
+      append(m.to);
+    }
     std::size_t first = 0;
-    for (const FreeFormData& ff : scene.objects) {
-      objects_.push_back({ff.base.Cast<T>(), perturbations_.data() + first,
-                          int(ff.perturbations.size()), ff.degree, ff.bounds.Cast<T>(),
-                          ff.material});
+    auto view = [&](const FreeFormData& ff) {
+      const FreeFormView<T> v{ff.base.Cast<T>(), perturbations_.data() + first,
+                              int(ff.perturbations.size()), ff.degree, ff.bounds.Cast<T>(),
+                              ff.material};
       first += ff.perturbations.size();
+      return v;
+    };
+    for (const FreeFormData& ff : scene.objects) objects_.push_back(view(ff));
+    for (const MorphData& m : scene.morphs) {
+      const FreeFormView<T> from = view(m.from);
+      const FreeFormView<T> to = view(m.to);
+      const Box<double> box{glm::min(m.from.bounds.lo, m.to.bounds.lo),
+                            glm::max(m.from.bounds.hi, m.to.bounds.hi)};
+      morphs_.push_back({from, to, T(m.s), box.Cast<T>()});
     }
     for (const MaterialView<double>& m : scene.materials)
       materials_.push_back({Vec3<T>(m.color), T(m.ambient), T(m.diffuse), T(m.specular),
                             T(m.shininess)});
     for (const LightView<double>& l : scene.lights)
       lights_.push_back({l.kind, Vec3<T>(l.vector), Vec3<T>(l.radiance)});
-    view_ = {objects_.data(), int(objects_.size()), materials_.data(), lights_.data(),
+    view_ = {objects_.data(),   int(objects_.size()), morphs_.data(),
+             int(morphs_.size()), materials_.data(),    lights_.data(),
              int(lights_.size()), scene.camera.Cast<T>(), Vec3<T>(scene.background),
              T(scene.backgroundAlpha)};
   }
@@ -59,6 +85,7 @@ template <class T> class FlatScene {
  private:
   std::vector<Perturbation<T>> perturbations_;
   std::vector<FreeFormView<T>> objects_;
+  std::vector<MorphView<T>> morphs_;
   std::vector<MaterialView<T>> materials_;
   std::vector<LightView<T>> lights_;
   SceneView<T> view_;

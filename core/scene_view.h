@@ -2,6 +2,7 @@
 // A whole scene as flat views of plain structs: what a kernel reads, on the host or a device.
 #include "camera.h"
 #include "free_form.h"
+#include "morph.h"
 #include "shading.h"
 
 namespace fm {
@@ -9,6 +10,8 @@ namespace fm {
 template <class T> struct SceneView {
   const FreeFormView<T>* objects;
   int objectCount;
+  const MorphView<T>* morphs;
+  int morphCount;
   const MaterialView<T>* materials;
   const LightView<T>* lights;
   int lightCount;

@@ -55,6 +55,12 @@ std::vector<double> RenderDepthOnDevice(const SceneData& sceneIn, const TraceSet
     for (FreeFormView<double>& ff : objects)
       ff.perturbations = Upload(ff.perturbations, std::size_t(ff.perturbationCount), owned);
     view.objects = Upload(objects.data(), objects.size(), owned);
+    std::vector<MorphView<double>> morphs(view.morphs, view.morphs + view.morphCount);
+    for (MorphView<double>& m : morphs) {
+      m.from.perturbations = Upload(m.from.perturbations, std::size_t(m.from.perturbationCount), owned);
+      m.to.perturbations = Upload(m.to.perturbations, std::size_t(m.to.perturbationCount), owned);
+    }
+    view.morphs = Upload(morphs.data(), morphs.size(), owned);
     view.materials = Upload(view.materials, scene.materials.size(), owned);
     view.lights = Upload(view.lights, std::size_t(view.lightCount), owned);
     const std::size_t pixels = std::size_t(scene.width) * std::size_t(scene.height);

@@ -1,0 +1,63 @@
+#pragma once
+// A clip: a scene plus a timeline of keyframed tracks (docs/CLIP_FORMAT.md). Evaluating the clip
+// at a frame applies every track to the scene description and builds the result.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "anim/scene_desc.h"
+#include "core/scene.h"
+
+namespace fm {
+
+// Frames per second as a rational: 24, 30000/1001.
+struct FrameRate {
+  std::int64_t num = 24;
+  std::int64_t den = 1;
+
+  double FramesPerSecond() const { return double(num) / double(den); }
+};
+
+// Inclusive frame numbers.
+struct FrameRange {
+  int first = 0;
+  int last = 0;
+
+  int Count() const { return last - first + 1; }
+};
+
+struct Track;  // defined in anim/timeline.h
+
+class Clip {
+ public:
+  Clip();
+  ~Clip();
+  Clip(Clip&&) noexcept;
+  Clip& operator=(Clip&&) noexcept;
+
+  // The scene as the file writes it, before any track is applied.
+  const SceneDesc& Scene() const { return scene_; }
+  FrameRate Rate() const { return rate_; }
+  FrameRange Frames() const { return frames_; }
+  bool Animated() const { return !tracks_.empty(); }
+
+  // The scene description at `frame` (fractional frames allowed): every track evaluated there and
+  // applied. At a key's frame each animated value is exactly the key's value.
+  SceneDesc DescriptionAt(double frame) const;
+  // DescriptionAt(frame), built.
+  SceneData SceneAt(double frame) const;
+
+ private:
+  friend Clip LoadClipText(const std::string& text, const std::string& fileNameForMessages);
+  SceneDesc scene_;
+  FrameRate rate_;
+  FrameRange frames_;
+  std::vector<Track> tracks_;
+};
+
+// Loads a clip file: a scene file (docs/SCENE_FORMAT.md) with an optional `timeline`. A scene
+// without one is a clip of the single frame 0 at 24 fps. Throws ConfigError with every problem.
+Clip LoadClipFile(const std::string& path);
+Clip LoadClipText(const std::string& text, const std::string& fileNameForMessages);
+
+}  // namespace fm
