@@ -22,14 +22,18 @@ struct Sampled {
   double peak = -Infinity<double>();
 };
 
-Sampled SampleObject(const FreeFormView<double>& ff, const Ray<double>& ray) {
+double Value(const FreeFormView<double>& ff, Vec3<double> p) { return FreeFormValue(ff, p); }
+double Value(const MorphView<double>& m, Vec3<double> p) { return MorphValue(m, p); }
+
+// Free forms and morphs alike: sample inside the object's box.
+template <class Object> Sampled SampleObject(const Object& object, const Ray<double>& ray) {
   Sampled s;
   double t0 = 0, t1 = Infinity<double>();
-  if (!ClipRayToBox(ff.bounds, ray.origin, ray.direction, t0, t1)) return s;
+  if (!ClipRayToBox(object.bounds, ray.origin, ray.direction, t0, t1)) return s;
   double prev = t0;
   for (int i = 0; i <= kSamples; ++i) {
     const double t = t0 + (t1 - t0) * i / kSamples;
-    const double f = FreeFormValue(ff, ray.origin + t * ray.direction);
+    const double f = Value(object, ray.origin + t * ray.direction);
     s.peak = std::max(s.peak, f);
     if (f >= 0 && !s.hit) {
       s.hit = true;
@@ -52,13 +56,12 @@ TEST(ExactAgainstSampling, NoPixelWhereSamplingFindsASurfaceThatExactMisses) {
     for (int j = 0; j < 36; ++j) {
       for (int i = 0; i < 48; ++i) {
         const Ray<double> ray = CameraRay(view.camera, i, j);
-        for (int k = 0; k < view.objectCount; ++k) {
-          const FreeFormView<double>& ff = view.objects[k];
-          const Sampled s = SampleObject(ff, ray);
+        auto compare = [&](const auto& object, int k) {
+          const Sampled s = SampleObject(object, ray);
           double t;
-          const bool hit = IntersectExact(ff, ray.origin, ray.direction, 0.0,
-                                          Infinity<double>(), t);
-          if (std::abs(s.peak) < 1e-9) continue;
+          const bool hit = Intersect(object, TraceSettings{}, ray.origin, ray.direction, 0.0,
+                                     Infinity<double>(), t);
+          if (std::abs(s.peak) < 1e-9) return;
           ++compared;
           if (s.hit) {
             ASSERT_TRUE(hit) << clip << " pixel (" << i << ", " << j << ") object " << k
@@ -68,7 +71,9 @@ TEST(ExactAgainstSampling, NoPixelWhereSamplingFindsASurfaceThatExactMisses) {
           } else if (hit) {
             ++exactOnly;  // a crossing narrower than the sample spacing
           }
-        }
+        };
+        for (int k = 0; k < view.objectCount; ++k) compare(view.objects[k], k);
+        for (int k = 0; k < view.morphCount; ++k) compare(view.morphs[k], view.objectCount + k);
       }
     }
     std::printf("%s: %d rays compared, %d found only by exact\n", clip.c_str(), compared,
