@@ -1,3 +1,14 @@
-# fm_anim: the scene loader (YAML -> description structs -> core SceneData).
-add_library(fm_anim STATIC scene_build.cpp scene_loader.cpp)
+# fm_anim: scenes and clips (YAML -> description structs -> core SceneData), timelines and morphs.
+add_library(fm_anim STATIC
+  clip.cpp
+  curve.cpp
+  freeform_state.cpp
+  interpolation.cpp
+  rotation.cpp
+  scene_build.cpp
+  scene_loader.cpp
+  shape_table.cpp
+  suggest.cpp
+  target.cpp
+  timeline.cpp)
 target_link_libraries(fm_anim PUBLIC fm_core PRIVATE yaml-cpp)

@@ -26,7 +26,8 @@ struct FrameRange {
   int Count() const { return last - first + 1; }
 };
 
-struct Track;  // defined in anim/timeline.h
+struct Track;     // defined in anim/timeline.h
+struct ClipDesc;  // defined in anim/scene_loader.h
 
 class Clip {
  public:
@@ -40,15 +41,21 @@ class Clip {
   FrameRate Rate() const { return rate_; }
   FrameRange Frames() const { return frames_; }
   bool Animated() const { return !tracks_.empty(); }
+  // The tracks, in file order (anim/timeline.h).
+  const std::vector<Track>& Tracks() const { return tracks_; }
 
   // The scene description at `frame` (fractional frames allowed): every track evaluated there and
   // applied. At a key's frame each animated value is exactly the key's value.
   SceneDesc DescriptionAt(double frame) const;
-  // DescriptionAt(frame), built.
+  // DescriptionAt(frame), built. Throws ValueError naming the frame when the scene there cannot be
+  // built (an animated value driven out of its domain between or beyond the keys, such as a
+  // radius through 0: docs/CLIP_FORMAT.md, "Values between keys").
   SceneData SceneAt(double frame) const;
 
  private:
+  explicit Clip(ClipDesc&& desc);
   friend Clip LoadClipText(const std::string& text, const std::string& fileNameForMessages);
+  friend Clip LoadClipFile(const std::string& path);
   SceneDesc scene_;
   FrameRate rate_;
   FrameRange frames_;

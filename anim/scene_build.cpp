@@ -131,8 +131,12 @@ SceneData BuildScene(const SceneDesc& desc) {
   // Named materials first, in file order; then one entry per object that has its own.
   for (const NamedMaterialDesc& m : desc.materials) scene.materials.push_back(ToView(m.material));
 
-  for (const ObjectDesc& object : desc.objects) {
-    FreeFormData ff;
+  // Every free form is built, hidden ones too: a morph may blend them.
+  std::vector<FreeFormData> built(desc.objects.size());
+  for (std::size_t i = 0; i < desc.objects.size(); ++i) {
+    const ObjectDesc& object = desc.objects[i];
+    if (object.morph) continue;
+    FreeFormData& ff = built[i];
     ff.name = object.name;
     ff.degree = object.freeform.degree;
     if (object.materialName.empty()) {
@@ -140,8 +144,8 @@ SceneData BuildScene(const SceneDesc& desc) {
       scene.materials.push_back(ToView(object.material));
     } else {
       ff.material = -1;
-      for (std::size_t i = 0; i < desc.materials.size(); ++i)
-        if (desc.materials[i].name == object.materialName) ff.material = int(i);
+      for (std::size_t m = 0; m < desc.materials.size(); ++m)
+        if (desc.materials[m].name == object.materialName) ff.material = int(m);
       if (ff.material < 0)
         throw ValueError("object '" + object.name + "': material '" + object.materialName +
                          "' is not defined");
@@ -162,7 +166,25 @@ SceneData BuildScene(const SceneDesc& desc) {
     ff.base = w.base;
     ff.perturbations = std::move(w.perturbations);
     ff.bounds = w.bounds;
-    scene.objects.push_back(std::move(ff));
+  }
+  auto freeFormNamed = [&](const std::string& morph,
+                           const std::string& name) -> const FreeFormData& {
+    for (std::size_t i = 0; i < desc.objects.size(); ++i)
+      if (desc.objects[i].name == name && !desc.objects[i].morph) return built[i];
+    throw ValueError("morph '" + morph + "': there is no free-form object named '" + name + "'");
+  };
+  for (std::size_t i = 0; i < desc.objects.size(); ++i) {
+    const ObjectDesc& object = desc.objects[i];
+    if (!object.visible) continue;
+    if (!object.morph) {
+      scene.objects.push_back(built[i]);
+      continue;
+    }
+    const MorphDesc& m = *object.morph;
+    if (!(m.s >= 0.0 && m.s <= 1.0))
+      throw ValueError("morph '" + object.name + "': s must be in [0, 1]");
+    scene.morphs.push_back(
+        {object.name, freeFormNamed(object.name, m.from), freeFormNamed(object.name, m.to), m.s});
   }
   return scene;
 }

@@ -43,8 +43,12 @@ enum class CameraProblem {
 
 CameraProblem CheckCamera(const CameraDesc& camera);
 
+// Visible free forms go to `objects` in file order and visible morphs to `morphs`, each side of a
+// morph the world-space free form of the object it names (hidden or not), with its material.
+// Materials: the named ones first, then one per free form with its own (hidden ones included).
 // Throws ValueError for a description the loader would have rejected: an object with a problem
-// above, a camera without a frame, a material name that `materials` does not define.
+// above, a camera without a frame, a material name that `materials` does not define, a morph
+// naming no free form, or s outside [0, 1].
 SceneData BuildScene(const SceneDesc& desc);
 
 }  // namespace fm

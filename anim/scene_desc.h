@@ -53,6 +53,7 @@ struct PerturbationDesc {
   ShapeDesc shape;
   double factor = 0.0;
   SourceLocation where;
+  std::string name = {};  // optional (key `name`); unique within its free form when given
 };
 
 struct FreeFormDesc {
@@ -75,13 +76,23 @@ struct NamedMaterialDesc {
   MaterialDesc material;
 };
 
+// A function morph (MATH.md §4): the solid of (1 - s) F_from + s F_to, `from` and `to` naming
+// two free-form objects of the scene.
+struct MorphDesc {
+  std::string from;
+  std::string to;
+  double s = 0.0;  // in [0, 1]
+};
+
 struct ObjectDesc {
   std::string name;          // "object<N>" when the file gives none, N the index in `objects`
+  bool visible = true;       // hidden objects are not drawn; morphs may still blend them
   std::string materialName;  // a key of SceneDesc::materials; empty: `material` below is used
   MaterialDesc material;     // the inline material, or the default one
   TransformDesc transform;
   std::optional<Box<double>> bounds;  // world-space box given by the file
-  FreeFormDesc freeform;
+  FreeFormDesc freeform;              // unused when `morph` is set
+  std::optional<MorphDesc> morph;     // set: this object is a function morph, not a free form
   SourceLocation where;
 };
 

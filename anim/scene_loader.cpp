@@ -7,73 +7,28 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <set>
 #include <string_view>
 #include <vector>
 
 #include "anim/scene_build.h"
+#include "anim/shape_table.h"
+#include "anim/suggest.h"
 #include "core/bounds.h"
 #include "core/free_form.h"
 
 namespace fm {
 namespace {
 
-using Names = std::vector<std::string_view>;
-
 // ---- Words and numbers in messages
 
 char Lower(char c) { return c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c; }
-
-// Optimal string alignment distance (an adjacent swap is one edit), ignoring case.
-int EditDistance(std::string_view a, std::string_view b) {
-  const std::size_t n = a.size(), m = b.size();
-  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1));
-  for (std::size_t i = 0; i <= n; ++i) d[i][0] = int(i);
-  for (std::size_t j = 0; j <= m; ++j) d[0][j] = int(j);
-  for (std::size_t i = 1; i <= n; ++i) {
-    for (std::size_t j = 1; j <= m; ++j) {
-      const int cost = Lower(a[i - 1]) == Lower(b[j - 1]) ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && Lower(a[i - 1]) == Lower(b[j - 2]) &&
-          Lower(a[i - 2]) == Lower(b[j - 1]))
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  }
-  return d[n][m];
-}
-
-// The candidate nearest to `word`, if it is near enough to be a plausible slip; else empty.
-std::string_view Nearest(std::string_view word, const Names& candidates) {
-  const int limit = word.size() <= 3 ? 1 : word.size() <= 8 ? 2 : 3;
-  std::string_view best;
-  int bestDistance = limit + 1;
-  for (std::string_view c : candidates) {
-    const int d = EditDistance(word, c);
-    if (d < bestDistance && d < int(c.size())) {
-      best = c;
-      bestDistance = d;
-    }
-  }
-  return best;
-}
-
-std::string DidYouMean(std::string_view word, const Names& candidates) {
-  const std::string_view s = Nearest(word, candidates);
-  return s.empty() ? std::string() : " (did you mean '" + std::string(s) + "'?)";
-}
-
-std::string JoinNames(const Names& names) {
-  std::string s;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i > 0) s += i + 1 == names.size() ? " or " : ", ";
-    s += names[i];
-  }
-  return s;
-}
 
 // Scalar text as a message shows it: one line, not too long.
 std::string Excerpt(const std::string& s) {
@@ -170,51 +125,12 @@ NumberStatus ParseNumber(std::string_view s, double& out) {
   return NumberStatus::Ok;
 }
 
-// ---- Shapes and their keys
-
-struct ShapeInfo {
-  std::string_view name;
-  std::string_view withArticle;
-  ShapeKind kind;
-  Names params;
-  Names required;
-};
-
-const std::vector<ShapeInfo>& Shapes() {
-  static const std::vector<ShapeInfo> shapes = {
-      {"sphere", "a sphere", ShapeKind::Sphere, {"center", "radius"}, {"radius"}},
-      {"ellipsoid", "an ellipsoid", ShapeKind::Ellipsoid, {"center", "radii"}, {"radii"}},
-      {"plane", "a plane", ShapeKind::Plane, {"normal", "offset"}, {"normal"}},
-      {"cylinder", "a cylinder", ShapeKind::Cylinder, {"center", "axis", "radius"}, {"radius"}},
-      {"cone", "a cone", ShapeKind::Cone, {"apex", "axis", "angle"}, {"angle"}},
-      {"paraboloid",
-       "a paraboloid",
-       ShapeKind::Paraboloid,
-       {"vertex", "axis", "radius"},
-       {"radius"}},
-      {"hyperboloid",
-       "a hyperboloid",
-       ShapeKind::Hyperboloid,
-       {"center", "axis", "radius", "height", "sheets"},
-       {"radius", "height"}},
-  };
-  return shapes;
-}
-
-Names AllShapeParams() {
-  Names all;
-  for (const ShapeInfo& s : Shapes())
-    for (std::string_view p : s.params)
-      if (std::find(all.begin(), all.end(), p) == all.end()) all.push_back(p);
-  return all;
-}
+// ---- The reader
 
 Names Concat(Names a, const Names& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
 }
-
-// ---- The reader
 
 // A value in the file: its node, where it is, and its dotted key path.
 struct Field {
@@ -263,7 +179,7 @@ class Loader {
  public:
   explicit Loader(std::string file) : file_(std::move(file)) {}
 
-  SceneDesc Load(const std::string& text);
+  ClipDesc Load(const std::string& text);
 
   SourceLocation Where(const YAML::Mark& m) const {
     if (m.line < 0) return {file_, 0, 0};
@@ -318,7 +234,31 @@ class Loader {
   bool Coefficients(const Field& f, std::array<double, kQuadricCoeffs>& out);
   void Transform(MapReader& m, TransformDesc& out);
   void Bounds(const Field& f, std::optional<Box<double>>& out);
+  bool Bool(const Field& f, bool& out);
+  void Morph(const Field& f, std::size_t index, MorphDesc& out);
   void CrossCheck();
+
+  // The timeline (docs/CLIP_FORMAT.md).
+  void Timeline(const Field& f);
+  bool Rate(const Field& f, FrameRate& out);
+  bool Frame(const Field& f, double& out);
+  void Range(const Field& f, FrameRange& out);
+  bool ExtrapolationValue(const Field& f, Extrapolation& out);
+  bool InterpolationValue(const Field& f, Interpolation& out);
+  void TrackEntry(const Field& f, Extrapolation timelineDefault);
+  bool KeyValue(const Field& f, const TargetSlot& slot, const std::string& target,
+                std::vector<double>& out, std::optional<FreeFormDesc>& state);
+  bool HandleValue(const Field& f, bool in, const TargetSlot* slot, std::size_t curves,
+                   KeyHandle& out, bool& framesRight);
+  struct HandleSeen {
+    Field field;
+    double frames;
+  };
+  void HandleChecks(const std::vector<std::optional<HandleSeen>>& in,
+                    const std::vector<std::optional<HandleSeen>>& out, const Track& track);
+  bool ObjectHadErrors(std::string_view target) const;
+  void StateChecks(const Field& f, const ObjectDesc& object, const FreeFormDesc& state);
+  void KeyFrameChecks();
 
   std::string file_;
   SceneDesc desc_;
@@ -329,12 +269,35 @@ class Loader {
   };
   std::vector<Use> materialUses_;
   std::vector<std::optional<Field>> objectNameFields_;  // per object; nullopt: default name
+  std::vector<bool> objectErrors_;                      // per object: it gave a diagnostic
+  struct MorphUse {
+    std::string name;
+    Field field;
+    std::size_t object;
+  };
+  std::vector<MorphUse> morphUses_;
+
+  ClipDesc clip_;
+  bool rateGood_ = true;  // false: fps was wrong, so seconds cannot become frames
+  struct TrackSeen {
+    std::string canonical;
+    std::string target;
+    SourceLocation where;
+  };
+  std::vector<TrackSeen> tracksSeen_;
+  struct TrackBuilt {
+    std::string path;                   // timeline.tracks[i]
+    std::optional<std::size_t> object;  // the object it animates
+    bool camera = false;                // it animates the camera
+  };
+  std::vector<TrackBuilt> tracksBuilt_;  // beside clip_.tracks
 };
 
 MapReader::MapReader(Loader& loader, const Field& map) : loader_(loader), self_(map) {
   for (auto it = map.node.begin(); it != map.node.end(); ++it) {
-    const YAML::Node& k = it->first;
-    const YAML::Node& v = it->second;
+    // Copies: `it->` yields a temporary proxy, so a reference into it would dangle.
+    const YAML::Node k = it->first;
+    const YAML::Node v = it->second;
     const SourceLocation keyWhere = k.Mark().line < 0 ? self_.where : loader_.Where(k.Mark());
     if (!k.IsScalar()) {
       loader_.Error(keyWhere, self_.path, "a key must be a name, got " + Describe(k));
@@ -477,7 +440,7 @@ bool Loader::NonZeroVector(const Field& f, Vec3<double>& out, std::string_view n
   return true;
 }
 
-SceneDesc Loader::Load(const std::string& text) {
+ClipDesc Loader::Load(const std::string& text) {
   desc_.file = file_;
   std::vector<YAML::Node> documents;
   try {
@@ -507,7 +470,8 @@ SceneDesc Loader::Load(const std::string& text) {
         return std::pair(a.where.line, a.where.column) < std::pair(b.where.line, b.where.column);
       });
   if (!diagnostics_.empty()) throw ConfigError(std::move(diagnostics_));
-  return std::move(desc_);
+  clip_.scene = std::move(desc_);
+  return std::move(clip_);
 }
 
 void Loader::Root(const Field& root) {
@@ -517,7 +481,7 @@ void Loader::Root(const Field& root) {
   }
   MapReader m(*this, root);
   m.CheckKeys({"format", "image", "background", "background_alpha", "camera", "lights", "materials",
-               "objects"});
+               "objects", "timeline"});
   if (const Field* f = m.Require("format", " (write 'format: 1' first)")) {
     int format = 0;
     if (Integer(*f, format, std::numeric_limits<int>::min(), std::numeric_limits<int>::max(), "")) {
@@ -540,6 +504,8 @@ void Loader::Root(const Field& root) {
   if (const Field* f = m.Get("materials")) Materials(*f);
   if (const Field* f = m.Require("objects")) Objects(*f);
   CrossCheck();
+  if (const Field* f = m.Get("timeline")) Timeline(*f);
+  if (diagnostics_.empty()) KeyFrameChecks();
 }
 
 void Loader::Image(const Field& f) {
@@ -712,7 +678,9 @@ void Loader::Objects(const Field& f) {
   if (f.node.size() == 0) Error(f, "objects must list at least one object");
   for (std::size_t i = 0; i < f.node.size(); ++i) {
     ObjectDesc object;
+    const std::size_t before = diagnostics_.size();
     Object(Element(f, i, f.node[i]), i, object);
+    objectErrors_.push_back(diagnostics_.size() != before);
     desc_.objects.push_back(std::move(object));
   }
 }
@@ -723,7 +691,15 @@ void Loader::Object(const Field& f, std::size_t index, ObjectDesc& out) {
   objectNameFields_.emplace_back();
   if (!IsMap(f, "an object map")) return;
   MapReader m(*this, f);
-  m.CheckKeys({"name", "material", "translate", "rotate", "scale", "bounds", "freeform"});
+  const Field* morph = m.Get("morph");
+  const Names freeFormKeys = {"material", "translate", "rotate", "scale", "bounds", "freeform"};
+  if (const Field* ff = m.Get("freeform"); morph && ff)
+    Error(*ff, "give either 'freeform' or 'morph', not both");
+  if (morph)
+    m.CheckKeys({"name", "visible", "morph", "freeform"}, "for a morph object", freeFormKeys);
+  else
+    m.CheckKeys(Concat({"name", "visible", "morph"}, freeFormKeys));
+  if (const Field* v = m.Get("visible")) Bool(*v, out.visible);
   if (const Field* v = m.Get("name")) {
     std::string name;
     if (Text(*v, name, "a name")) {
@@ -734,6 +710,11 @@ void Loader::Object(const Field& f, std::size_t index, ObjectDesc& out) {
         objectNameFields_.back() = *v;
       }
     }
+  }
+  if (morph) {
+    out.morph.emplace();
+    Morph(*morph, index, *out.morph);
+    return;
   }
   if (const Field* v = m.Get("material")) {
     if (v->node.IsMap()) {
@@ -803,6 +784,7 @@ void Loader::FreeForm(const Field& f, FreeFormDesc& out) {
     if (list->node.size() > std::size_t(kMaxPerturbations))
       Error(*list, std::to_string(list->node.size()) + " perturbations exceed the limit of " +
                        std::to_string(kMaxPerturbations));
+    std::map<std::string, std::size_t> named;
     for (std::size_t i = 0; i < list->node.size(); ++i) {
       const Field e = Element(*list, i, list->node[i]);
       PerturbationDesc p;
@@ -812,6 +794,15 @@ void Loader::FreeForm(const Field& f, FreeFormDesc& out) {
         MapReader pm(*this, e);
         Shape(pm, p.shape, true);
         if (const Field* v = pm.Require("factor")) Number(*v, p.factor);
+        if (const Field* v = pm.Get("name"); v && Text(*v, p.name, "a name")) {
+          if (p.name.empty()) {
+            Error(*v, "name must not be empty");
+          } else if (const auto [it, inserted] = named.emplace(p.name, i); !inserted) {
+            Error(*v, "perturbation name '" + p.name + "' is already used by " + list->path + "[" +
+                          std::to_string(it->second) + "]");
+            p.name.clear();
+          }
+        }
       }
       out.perturbations.push_back(p);
     }
@@ -822,6 +813,7 @@ void Loader::Shape(MapReader& m, ShapeDesc& out, bool perturbation) {
   Names common = {"translate", "rotate", "scale"};
   if (perturbation) {
     common.push_back("factor");
+    common.push_back("name");
   } else if (const Field* f = m.Get("factor")) {
     Error(*f, "a base has no factor; factors belong to perturbations");
     common.push_back("factor");  // reported here, not again as unknown
@@ -973,15 +965,636 @@ void Loader::CrossCheck() {
       Error(desc_.objects[i].where, path,
             "the default name '" + name + "' is already used by " + other + ": give a name");
   }
+  Names freeForms;
+  for (const ObjectDesc& o : desc_.objects)
+    if (!o.morph) freeForms.push_back(o.name);
+  for (const MorphUse& use : morphUses_) {
+    const auto it = std::find_if(desc_.objects.begin(), desc_.objects.end(),
+                                 [&](const ObjectDesc& o) { return o.name == use.name; });
+    if (it == desc_.objects.end())
+      Error(use.field,
+            "there is no object named '" + use.name + "'" + DidYouMean(use.name, freeForms));
+    else if (it->morph)
+      Error(use.field,
+            "'" + use.name + "' is " +
+                (std::size_t(it - desc_.objects.begin()) == use.object ? "this morph" : "a morph") +
+                "; a morph blends two free forms");
+  }
+}
+
+bool Loader::Bool(const Field& f, bool& out) {
+  Record(f);
+  if (f.node.IsScalar() && f.node.Tag() == "?" &&
+      (f.node.Scalar() == "true" || f.node.Scalar() == "false")) {
+    out = f.node.Scalar() == "true";
+    return true;
+  }
+  Error(f, "expected true or false, got " + Describe(f.node));
+  return false;
+}
+
+void Loader::Morph(const Field& f, std::size_t index, MorphDesc& out) {
+  if (!IsMap(f, "a morph map with from, to and s")) return;
+  MapReader m(*this, f);
+  m.CheckKeys({"from", "to", "s"});
+  if (const Field* v = m.Require("from"); v && Text(*v, out.from, "an object name"))
+    morphUses_.push_back({out.from, *v, index});
+  if (const Field* v = m.Require("to"); v && Text(*v, out.to, "an object name"))
+    morphUses_.push_back({out.to, *v, index});
+  if (const Field* v = m.Get("s"))
+    Number(
+        *v, out.s, [](double x) { return x >= 0.0 && x <= 1.0; }, "s must be in [0, 1]");
+}
+
+// ---- The timeline
+
+// The NTSC rate nearest a decimal one, as a hint.
+std::string RatioHint(double fps) {
+  for (long long base : {24000LL, 30000LL, 48000LL, 60000LL, 120000LL})
+    if (std::fabs(fps - double(base) / 1001.0) < 0.01)
+      return " (did you mean " + std::to_string(base) + "/1001?)";
+  return {};
+}
+
+// A whole number, perhaps negative, in plain digits without leading zeros (spaces around it
+// allowed: "30000 / 1001").
+bool WholeNumber(std::string_view s, std::int64_t& out) {
+  while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+  while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+  bool negative = false;
+  if (!s.empty() && s.front() == '-') {
+    negative = true;
+    s.remove_prefix(1);
+  }
+  if (s.empty() || (s.size() > 1 && s[0] == '0') || s.size() > 15) return false;
+  for (char c : s)
+    if (!IsDigit(c)) return false;
+  std::from_chars(s.data(), s.data() + s.size(), out);
+  if (negative) out = -out;
+  return true;
+}
+
+bool Loader::Rate(const Field& f, FrameRate& out) {
+  Record(f);
+  const std::string expected = "fps as a whole number or a ratio such as 30000/1001";
+  if (!f.node.IsScalar()) {
+    Error(f, "expected " + expected + ", got " + Describe(f.node));
+    return false;
+  }
+  const std::string& text = f.node.Scalar();
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos) {
+    if (f.node.Tag() != "?") {
+      Error(f, "expected " + expected + ", got " + Describe(f.node));
+      return false;
+    }
+    double v = 0.0;
+    if (!Number(f, v, nullptr, {}, expected)) return false;
+    if (!(v > 0.0)) {
+      Error(f, "fps must be > 0, got " + Excerpt(text));
+      return false;
+    }
+    if (std::floor(v) != v || v > 1e9) {
+      Error(f, "fps must be a whole number or a ratio of whole numbers, got " + Excerpt(text) +
+                   RatioHint(v));
+      return false;
+    }
+    out = {std::int64_t(v), 1};
+    return true;
+  }
+  std::int64_t num = 0, den = 0;
+  if (!WholeNumber(std::string_view(text).substr(0, slash), num) ||
+      !WholeNumber(std::string_view(text).substr(slash + 1), den)) {
+    Error(f, "expected " + expected + ", got '" + Excerpt(text) + "'");
+    return false;
+  }
+  if (den == 0) {
+    Error(f, "fps " + Excerpt(text) + " divides by zero");
+    return false;
+  }
+  if (num <= 0 || den < 0) {
+    Error(f, "fps must be > 0, got " + Excerpt(text));
+    return false;
+  }
+  const std::int64_t g = std::gcd(num, den);
+  out = {num / g, den / g};
+  return true;
+}
+
+bool Loader::Frame(const Field& f, double& out) {
+  const std::string expected = "a frame number or seconds such as \"1.5s\"";
+  Record(f);
+  if (f.node.IsScalar()) {
+    const std::string& text = f.node.Scalar();
+    if (text.size() > 1 && text.back() == 's') {
+      double seconds = 0.0;
+      if (ParseNumber(std::string_view(text).substr(0, text.size() - 1), seconds) ==
+          NumberStatus::Ok) {
+        if (!rateGood_) return false;  // reported at fps
+        const FrameRate r = clip_.rate;
+        out = seconds * double(r.num) / double(r.den);
+        if (!IsFinite(out)) {
+          Error(f, "'" + Excerpt(text) + "' is too large: it overflows to infinity");
+          return false;
+        }
+        return true;
+      }
+    } else if (f.node.Tag() == "?") {
+      return Number(f, out, nullptr, {}, expected);
+    }
+  }
+  Error(f, "expected " + expected + ", got " + Describe(f.node));
+  return false;
+}
+
+void Loader::Range(const Field& f, FrameRange& out) {
+  if (!IsList(f, "a frame range [first, last]")) return;
+  if (f.node.size() != 2) {
+    Error(f, "expected a frame range [first, last], got " + std::to_string(f.node.size()) +
+                 (f.node.size() == 1 ? " frame" : " frames"));
+    return;
+  }
+  double ends[2] = {0.0, 0.0};
+  bool good = true;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const Field e = Element(f, i, f.node[i]);
+    if (!Frame(e, ends[i])) {
+      good = false;
+    } else if (std::floor(ends[i]) != ends[i] || std::fabs(ends[i]) > 1e9) {
+      Error(e,
+            "a frame range is in whole frames, got " + Excerpt(e.node.Scalar()) +
+                (e.node.Scalar() == FormatNumber(ends[i]) ? std::string()
+                                                          : " = frame " + FormatNumber(ends[i])));
+      good = false;
+    }
+  }
+  if (!good) return;
+  if (ends[0] > ends[1]) {
+    Error(f, "the frame range [" + FormatNumber(ends[0]) + ", " + FormatNumber(ends[1]) +
+                 "] is empty: its first frame is after its last");
+    return;
+  }
+  out = {int(ends[0]), int(ends[1])};
+}
+
+bool Loader::ExtrapolationValue(const Field& f, Extrapolation& out) {
+  std::string name;
+  if (!Text(f, name, "constant or linear")) return false;
+  if (name == "constant" || name == "linear") {
+    out = name == "constant" ? Extrapolation::Constant : Extrapolation::Linear;
+    return true;
+  }
+  const std::string near = DidYouMean(name, {"constant", "linear"});
+  Error(f, "unknown extrapolation '" + Excerpt(name) + "'" +
+               (near.empty() ? " (expected constant or linear)" : near));
+  return false;
+}
+
+bool Loader::InterpolationValue(const Field& f, Interpolation& out) {
+  std::string name;
+  if (!Text(f, name, "an interpolation name")) return false;
+  if (const std::optional<Interpolation> i = InterpolationFromName(name)) {
+    out = *i;
+    return true;
+  }
+  Names names(InterpolationNames().begin(), InterpolationNames().end());
+  std::string near = DidYouMean(name, names);
+  for (const char* family :
+       {"sine", "quad", "cubic", "quart", "quint", "expo", "circ", "back", "bounce", "elastic"})
+    if (name == family)
+      near =
+          " (an easing names its side: " + name + "_in, " + name + "_out or " + name + "_in_out)";
+  Error(f, "unknown interpolation '" + Excerpt(name) + "'" +
+               (near.empty() ? " (expected constant, linear, bezier or an easing such as "
+                               "sine_in_out, quad_in or elastic_out)"
+                             : near));
+  return false;
+}
+
+void Loader::Timeline(const Field& f) {
+  clip_.hasTimeline = true;
+  if (!IsMap(f, "a timeline map with fps, frames and tracks")) return;
+  MapReader m(*this, f);
+  m.CheckKeys({"fps", "frames", "extrapolate", "tracks"});
+  if (const Field* v = m.Get("fps")) rateGood_ = Rate(*v, clip_.rate);
+  if (const Field* v = m.Require("frames")) Range(*v, clip_.frames);
+  Extrapolation extrapolate = Extrapolation::Constant;
+  if (const Field* v = m.Get("extrapolate")) ExtrapolationValue(*v, extrapolate);
+  if (const Field* list = m.Get("tracks"); list && IsList(*list, "a list of tracks"))
+    for (std::size_t i = 0; i < list->node.size(); ++i)
+      TrackEntry(Element(*list, i, list->node[i]), extrapolate);
+}
+
+bool Loader::ObjectHadErrors(std::string_view target) const {
+  // objects.<name> or objects[<index>]: the object a path starts in.
+  if (!target.starts_with("objects") || target.size() < 9) return false;
+  std::string_view rest = target.substr(7);
+  const bool byIndex = rest[0] == '[';
+  if (!byIndex && rest[0] != '.') return false;
+  rest.remove_prefix(1);
+  const std::string_view id = rest.substr(0, rest.find_first_of(byIndex ? "]" : ".["));
+  for (std::size_t i = 0; i < desc_.objects.size(); ++i)
+    if (byIndex ? id == std::to_string(i) : id == desc_.objects[i].name) return objectErrors_[i];
+  return false;
+}
+
+void Loader::StateChecks(const Field& f, const ObjectDesc& object, const FreeFormDesc& state) {
+  ObjectDesc o = object;
+  o.freeform = state;
+  const WorldFreeForm w = ObjectInWorld(o);
+  switch (w.problem) {
+    case ObjectProblem::None:
+      break;
+    case ObjectProblem::NotFinite:
+      Error(f, "in this state the object's world-space coefficients overflow");
+      break;
+    case ObjectProblem::Unbounded:
+      Error(f,
+            "in this state the object is unbounded: give the object bounds (its base, or a "
+            "perturbation with factor > 0, is not an ellipsoid)");
+      break;
+    case ObjectProblem::Empty:
+      Error(f,
+            "in this state the solid is empty: the base is negative everywhere and no "
+            "perturbation adds material");
+      break;
+    case ObjectProblem::OutOfBounds:
+      Error(f, "in this state the object's bounds do not overlap the solid");
+      break;
+  }
+}
+
+// The scene at each key of a track that moves an object or the camera must build: a key can make
+// an object unbounded (a coefficient), empty, or leave the camera without a view. Between keys
+// nothing is checked (docs/CLIP_FORMAT.md, "Values between keys").
+void Loader::KeyFrameChecks() {
+  for (std::size_t t = 0; t < clip_.tracks.size(); ++t) {
+    const TrackBuilt& built = tracksBuilt_[t];
+    if (!built.object && !built.camera) continue;
+    for (std::size_t k = 0; k < clip_.tracks[t].keys.size(); ++k) {
+      const TrackKey& key = clip_.tracks[t].keys[k];
+      SceneDesc at = desc_;
+      for (const Track& track : clip_.tracks) track.ApplyTo(at, key.frame);
+      const std::string path = built.path + ".keys[" + std::to_string(k) + "]";
+      const std::string when = "at this key (frame " + FormatNumber(key.frame) + ") ";
+      if (built.camera) {
+        switch (CheckCamera(at.camera)) {
+          case CameraProblem::None:
+            break;
+          case CameraProblem::NoViewDirection:
+            Error(key.where, path,
+                  when + "the camera has no view: look_at " + FormatVecApprox(at.camera.lookAt) +
+                      " and position " + FormatVecApprox(at.camera.position) + " coincide");
+            break;
+          case CameraProblem::UpParallel:
+            Error(key.where, path,
+                  when + "the camera's up " + FormatVecApprox(at.camera.up) +
+                      " is parallel to its view direction");
+            break;
+        }
+        continue;
+      }
+      const ObjectDesc& o = at.objects[*built.object];
+      const std::string who = "'" + o.name + "' ";
+      switch (ObjectInWorld(o).problem) {
+        case ObjectProblem::None:
+          break;
+        case ObjectProblem::NotFinite:
+          Error(key.where, path, when + who + "has world-space coefficients that overflow");
+          break;
+        case ObjectProblem::Unbounded:
+          Error(key.where, path,
+                when + who +
+                    "is unbounded: give it bounds (its base, or a perturbation with factor > 0, "
+                    "is not an ellipsoid, so no box follows from the quadrics)");
+          break;
+        case ObjectProblem::Empty:
+          Error(key.where, path,
+                when + "the solid of " + who +
+                    "is empty: the base is negative everywhere and no perturbation adds material");
+          break;
+        case ObjectProblem::OutOfBounds:
+          Error(key.where, path, when + "the bounds of " + who + "do not overlap its solid");
+          break;
+      }
+    }
+  }
+}
+
+bool Loader::KeyValue(const Field& f, const TargetSlot& slot, const std::string& target,
+                      std::vector<double>& out, std::optional<FreeFormDesc>& state) {
+  const ValueRule& rule = slot.rule;
+  auto shape = [&](bool good, std::string_view expected) {
+    if (good) return true;
+    Record(f);
+    Error(f, "expected " + std::string(expected) + " for " + target + ", got " + Describe(f.node));
+    return false;
+  };
+  switch (slot.kind) {
+    case ValueKind::Number: {
+      double v = 0.0;
+      if (!shape(f.node.IsScalar(), "a number") || !Number(f, v, rule.ok, rule.message))
+        return false;
+      out = {v};
+      return true;
+    }
+    case ValueKind::Integer: {
+      int v = 0;
+      if (!shape(f.node.IsScalar(), "an integer") || !Integer(f, v, rule.lo, rule.hi, rule.message))
+        return false;
+      out = {double(v)};
+      return true;
+    }
+    case ValueKind::Vector:
+    case ValueKind::Rotation: {
+      Vec3<double> v(0.0);
+      if (rule.uniform && f.node.IsScalar()) {
+        double x = 0.0;
+        if (!Number(f, x, rule.ok, rule.message)) return false;
+        v = Vec3<double>(x);
+      } else if (!shape(f.node.IsSequence(),
+                        rule.uniform ? "a number or a list of 3 numbers" : "a list of 3 numbers")) {
+        return false;
+      } else if (!rule.nonZeroName.empty() ? !NonZeroVector(f, v, rule.nonZeroName)
+                                           : !Vector3(f, v, rule.ok, rule.message)) {
+        return false;
+      }
+      out = {v.x, v.y, v.z};
+      return true;
+    }
+    case ValueKind::Coefficients: {
+      std::array<double, kQuadricCoeffs> c{};
+      if (!shape(f.node.IsSequence(), "a list of 10 coefficients") || !Coefficients(f, c))
+        return false;
+      out.assign(c.begin(), c.end());
+      return true;
+    }
+    case ValueKind::FreeForm: {
+      if (!shape(f.node.IsMap(), "a freeform map with base, degree and perturbations"))
+        return false;
+      const std::size_t before = diagnostics_.size();
+      FreeFormDesc ff;
+      FreeForm(f, ff);
+      if (diagnostics_.size() != before) return false;
+      StateChecks(f, *slot.object, ff);
+      state = std::move(ff);  // matched against the first state even when it failed the checks
+      return diagnostics_.size() == before;
+    }
+  }
+  return false;
+}
+
+bool Loader::HandleValue(const Field& f, bool in, const TargetSlot* slot, std::size_t curves,
+                         KeyHandle& out, bool& framesRight) {
+  const std::string expected =
+      std::string("a handle [dframe, dvalue]") +
+      (in ? " pointing back in time, such as [-4, 0.5]" : ", such as [4, 0.5]");
+  if (!IsList(f, expected)) return false;
+  if (f.node.size() != 2) {
+    Error(f, "expected " + expected + ", got " + std::to_string(f.node.size()) + " numbers");
+    return false;
+  }
+  const Field df = Element(f, 0, f.node[0]);
+  const Field dv = Element(f, 1, f.node[1]);
+  bool good = Frame(df, out.frames);
+  if (good && in && !(out.frames < 0.0)) {
+    Error(df, "an in handle points back in time: its dframe must be < 0, got " +
+                  Excerpt(df.node.Scalar()));
+    good = false;
+  } else if (good && !in && !(out.frames > 0.0)) {
+    Error(df, "an out handle points forward in time: its dframe must be > 0, got " +
+                  Excerpt(df.node.Scalar()));
+    good = false;
+  }
+  framesRight = good;
+  if (!slot) return false;
+  if (curves == 1) {
+    double v = 0.0;
+    if (!Number(dv, v, nullptr, {}, "a number (the change of value at the handle)")) return false;
+    out.values = {v};
+  } else if (dv.node.IsScalar()) {  // one change for every component
+    double v = 0.0;
+    if (!Number(dv, v)) return false;
+    out.values.assign(curves, v);
+  } else {
+    if (!IsList(dv,
+                "a number or a list of " + std::to_string(curves) + " numbers (one per component)"))
+      return false;
+    if (dv.node.size() != curves) {
+      Error(dv, "expected a number or a list of " + std::to_string(curves) +
+                    " numbers (one per component), got " + std::to_string(dv.node.size()));
+      return false;
+    }
+    out.values.resize(curves);
+    for (std::size_t i = 0; i < curves; ++i)
+      good &= Number(Element(dv, i, dv.node[i]), out.values[i]);
+  }
+  return good;
+}
+
+void Loader::HandleChecks(const std::vector<std::optional<HandleSeen>>& in,
+                          const std::vector<std::optional<HandleSeen>>& out, const Track& track) {
+  // Only time running backwards is refused: a handle beside a segment that is not bezier is kept
+  // and has no effect, as in Blender.
+  const std::vector<TrackKey>& keys = track.keys;
+  const std::size_t n = keys.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (const std::optional<HandleSeen>& h = out[i]; h && i + 1 < n) {
+      const double reach = keys[i].frame + h->frames;
+      if (reach > keys[i + 1].frame)
+        Error(h->field, "the out handle reaches frame " + FormatNumber(reach) +
+                            ", past the next key at frame " + FormatNumber(keys[i + 1].frame) +
+                            ": time would run backwards");
+    }
+    if (const std::optional<HandleSeen>& h = in[i]; h && i > 0) {
+      const double reach = keys[i].frame + h->frames;
+      if (reach < keys[i - 1].frame)
+        Error(h->field, "the in handle reaches back to frame " + FormatNumber(reach) +
+                            ", past the previous key at frame " + FormatNumber(keys[i - 1].frame) +
+                            ": time would run backwards");
+    }
+  }
+}
+
+void Loader::TrackEntry(const Field& f, Extrapolation timelineDefault) {
+  if (!IsMap(f, "a track map with target and keys")) return;
+  MapReader m(*this, f);
+  m.CheckKeys({"target", "interpolation", "extrapolate", "keys"});
+  Track track;
+  track.where = f.where;
+  std::optional<TargetSlot> slot;
+  if (const Field* t = m.Require("target"); t && Text(*t, track.target, "a target path")) {
+    TargetResult r = ResolveTarget(desc_, track.target);
+    if (r.slot) {
+      slot = std::move(r.slot);
+      track.canonical = slot->canonical;
+      bool overlaps = false;
+      for (const TrackSeen& seen : tracksSeen_) {
+        if (!TargetsOverlap(seen.canonical, track.canonical)) continue;
+        overlaps = true;
+        Error(*t, "the track at line " + std::to_string(seen.where.line) + ", column " +
+                      std::to_string(seen.where.column) + " already animates " +
+                      (seen.canonical == track.canonical ? "this value ('" + seen.target + "')"
+                       : seen.canonical.size() < track.canonical.size()
+                           ? "all of '" + seen.target + "', which holds this value"
+                           : "'" + seen.target + "', which is part of this value") +
+                      ": a value takes one track");
+      }
+      // An overlapping track is reported once, not again by the tracks after it.
+      if (!overlaps) tracksSeen_.push_back({track.canonical, track.target, t->where});
+    } else if (!ObjectHadErrors(track.target)) {
+      Error(*t, r.message);
+    }
+  }
+  const bool integer = slot && slot->kind == ValueKind::Integer;
+  const bool state = slot && slot->kind == ValueKind::FreeForm;
+  Interpolation defaultInterpolation;
+  if (integer) defaultInterpolation.mode = InterpolationMode::Constant;
+  auto heldOnly = [&](const Field& at, Interpolation i) {
+    if (integer && i.mode != InterpolationMode::Constant)
+      Error(at, track.target +
+                    " is an integer, held from key to key: its interpolation must be "
+                    "constant, not " +
+                    InterpolationName(i));
+  };
+  if (const Field* v = m.Get("interpolation"); v && InterpolationValue(*v, defaultInterpolation))
+    heldOnly(*v, defaultInterpolation);
+  track.extrapolate = timelineDefault;
+  if (const Field* v = m.Get("extrapolate"); v && ExtrapolationValue(*v, track.extrapolate)) {
+    if (integer && track.extrapolate == Extrapolation::Linear)
+      Error(*v, track.target +
+                    " is an integer, held beyond its keys: its extrapolation must be "
+                    "constant, not linear");
+  } else if (integer) {
+    track.extrapolate = Extrapolation::Constant;  // the timeline's default: integers are held
+  }
+  if (slot) {
+    track.kind = slot->kind;
+    track.clampToUnit = slot->clampToUnit;
+    switch (slot->kind) {
+      case ValueKind::Number:
+        track.channels = {Channel::Number};
+        break;
+      case ValueKind::Integer:
+        track.channels = {Channel::Held};
+        break;
+      case ValueKind::Rotation:
+        track.channels.assign(3, Channel::Rotation);
+        break;
+      default:
+        track.channels.assign(slot->Components(), Channel::Number);
+        break;
+    }
+  }
+
+  const Field* list = m.Require("keys");
+  if (!list || !IsList(*list, "a list of keys")) return;
+  if (list->node.size() == 0) {
+    Error(*list, "a track needs at least one key");
+    return;
+  }
+  bool good = slot.has_value();
+  bool framesGood = true;  // every key has a frame, in order: handles can be checked against them
+  const std::size_t before = diagnostics_.size();
+  std::vector<std::optional<HandleSeen>> inFields, outFields;
+  std::optional<double> previous;
+  std::optional<SourceLocation> previousWhere;
+  for (std::size_t i = 0; i < list->node.size(); ++i) {
+    const Field e = Element(*list, i, list->node[i]);
+    TrackKey key;
+    key.where = e.where;
+    key.interpolation = defaultInterpolation;
+    inFields.emplace_back();
+    outFields.emplace_back();
+    if (!IsMap(e, "a key map with frame and value")) {
+      good = framesGood = false;
+      continue;
+    }
+    MapReader km(*this, e);
+    km.CheckKeys({"frame", "value", "interpolation", "in", "out"});
+    if (const Field* v = km.Require("frame"); v && Frame(*v, key.frame)) {
+      const std::string spelt =
+          v->node.Scalar() == FormatNumber(key.frame)
+              ? "frame " + FormatNumber(key.frame)
+              : "'" + v->node.Scalar() + "' is frame " + FormatNumber(key.frame) + ", which";
+      if (previous && key.frame == *previous) {
+        Error(*v, spelt + " is already keyed at line " + std::to_string(previousWhere->line) +
+                      ": a frame takes one key");
+        good = framesGood = false;
+      } else if (previous && key.frame < *previous) {
+        Error(*v, spelt + " comes before the previous key's frame " + FormatNumber(*previous) +
+                      ": list keys in time order");
+        good = framesGood = false;
+      } else {
+        previous = key.frame;
+        previousWhere = v->where;
+      }
+    } else {
+      good = framesGood = false;
+    }
+    std::optional<FreeFormDesc> keyState;
+    if (const Field* v = km.Require("value")) {
+      if (slot && !KeyValue(*v, *slot, track.target, key.value, keyState)) good = false;
+      if (slot && keyState && !track.keys.empty() && track.state) {
+        const std::vector<StateProblem> problems = MatchState(*track.state, *keyState);
+        for (const StateProblem& p : problems) {
+          std::string path = v->path;
+          if (p.where == StateProblem::Where::Base) path += ".base";
+          if (p.where == StateProblem::Where::Perturbation)
+            path += ".perturbations[" + std::to_string(p.perturbation) + "]";
+          Error(desc_.LocationOf(path), path, p.message);
+        }
+        if (!problems.empty()) good = false;
+      }
+    } else {
+      good = false;
+    }
+    if (const Field* v = km.Get("interpolation"); v && InterpolationValue(*v, key.interpolation))
+      heldOnly(*v, key.interpolation);
+    const std::size_t curves = CurveCount(track.channels);
+    for (const bool in : {true, false}) {
+      const Field* h = km.Get(in ? "in" : "out");
+      if (!h) continue;
+      if (state) {
+        Error(*h,
+              "the keys of a freeform state take no handles: its bezier segments use "
+              "automatic handles");
+        good = false;
+        continue;
+      }
+      KeyHandle handle;
+      bool framesRight = false;
+      if (HandleValue(*h, in, slot ? &*slot : nullptr, curves, handle, framesRight))
+        (in ? key.in : key.out) = handle;
+      else
+        good = false;
+      // Checked against the neighbouring keys below, whatever else was wrong with it.
+      if (framesRight) (in ? inFields : outFields).back() = HandleSeen{*h, handle.frames};
+    }
+    if (keyState) {
+      if (!track.state) track.state = *keyState;
+      key.value = FlattenFreeForm(*keyState);
+    }
+    track.keys.push_back(std::move(key));
+  }
+  if (state && track.state) track.channels = FreeFormChannels(*track.state);
+  if (framesGood) HandleChecks(inFields, outFields, track);
+  if (!good || diagnostics_.size() != before) return;
+  track.Prepare();
+  TrackBuilt built{f.path, std::nullopt, track.canonical.starts_with("camera.")};
+  if (slot->object && !slot->object->morph && !state)
+    built.object = std::size_t(slot->object - desc_.objects.data());
+  tracksBuilt_.push_back(std::move(built));
+  clip_.tracks.push_back(std::move(track));
 }
 
 }  // namespace
 
-SceneDesc LoadSceneText(const std::string& text, const std::string& fileNameForMessages) {
+ClipDesc LoadClipDescText(const std::string& text, const std::string& fileNameForMessages) {
   return Loader(fileNameForMessages).Load(text);
 }
 
-SceneDesc LoadSceneFile(const std::string& path) {
+ClipDesc LoadClipDescFile(const std::string& path) {
   auto fail = [&](int error) {
     Diagnostic d;
     d.where.file = path;
@@ -997,7 +1610,13 @@ SceneDesc LoadSceneFile(const std::string& path) {
   const int error = std::ferror(file) ? errno : 0;
   std::fclose(file);
   if (error != 0) fail(error);
-  return LoadSceneText(text, path);
+  return LoadClipDescText(text, path);
 }
+
+SceneDesc LoadSceneText(const std::string& text, const std::string& fileNameForMessages) {
+  return LoadClipDescText(text, fileNameForMessages).scene;
+}
+
+SceneDesc LoadSceneFile(const std::string& path) { return LoadClipDescFile(path).scene; }
 
 }  // namespace fm
