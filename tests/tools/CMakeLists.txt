@@ -1,8 +1,16 @@
 fm_add_test(atomic_file_test SOURCES atomic_file_test.cpp LIBS fm_io)
 fm_add_test(image_writer_test SOURCES image_writer_test.cpp LIBS fm_io OpenImageIO::OpenImageIO)
+fm_add_test(image_reader_test SOURCES image_reader_test.cpp LIBS fm_io OpenImageIO::OpenImageIO)
 fm_add_test(frame_hash_test SOURCES frame_hash_test.cpp LIBS fm_io)
+fm_add_test(frame_pattern_test SOURCES frame_pattern_test.cpp LIBS fm_io)
+fm_add_test(framemd5_test SOURCES framemd5_test.cpp LIBS fm_io)
+# Reads the videos back through libavformat and libavcodec.
+fm_add_test(video_writer_test SOURCES video_writer_test.cpp LIBS fm_io PkgConfig::LIBAV)
+fm_add_test(cli_parts_test SOURCES cli_parts_test.cpp LIBS fm_cli)
 
-# Runs the built command on scenes written to a temporary directory.
-fm_add_test(cli_test SOURCES cli_test.cpp LIBS fm_io OpenImageIO::OpenImageIO)
-target_compile_definitions(cli_test PRIVATE FM_FREEMORPH_EXE="$<TARGET_FILE:freemorph>")
-add_dependencies(cli_test freemorph)
+# Run the built command on scenes written to a temporary directory.
+foreach(name cli_test cli_sequence_test)
+  fm_add_test(${name} SOURCES ${name}.cpp LIBS fm_io OpenImageIO::OpenImageIO PkgConfig::LIBAV)
+  target_compile_definitions(${name} PRIVATE FM_FREEMORPH_EXE="$<TARGET_FILE:freemorph>")
+  add_dependencies(${name} freemorph)
+endforeach()

@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/tools/cli_runner.h"
 #include "tests/tools/read_image.h"
 #include "tests/tools/temp_dir.h"
 #include "tools/io/frame_hash.h"
@@ -41,68 +42,22 @@ const char kBadScene[] =
     "  - freeform:\n"
     "      base: [-1, -1, -1, 0, 0, 0, 0, 0, 0]\n";
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using test::Contains;
+using test::Result;
 
-// Appends s to a shell command as one single-quoted word.
-void AppendQuoted(std::string& command, const std::string& s) {
-  command += '\'';
-  for (char c : s) {
-    if (c == '\'')
-      command += "'\\''";
-    else
-      command += c;
-  }
-  command += '\'';
-}
-
-// Scene files and outputs live in dir/work, the command's working directory; its streams are
-// captured beside it so they never show up in a listing of dir/work.
-class Cli : public ::testing::Test {
+class Cli : public test::CliRunner {
  protected:
   void SetUp() override {
-    std::filesystem::create_directory(dir / "work");
+    CliRunner::SetUp();
     WriteText(Work("good.yaml"), kGoodScene);
     WriteText(Work("bad.yaml"), kBadScene);
   }
-
-  std::filesystem::path Work(const std::string& name) const { return dir / "work" / name; }
-  Names WorkNames() const { return dir.Names("work"); }
-
-  Result Run(const std::vector<std::string>& args) const {
-    std::string command = "cd ";
-    AppendQuoted(command, (dir / "work").string());
-    command += " && ";
-    AppendQuoted(command, FM_FREEMORPH_EXE);
-    for (const std::string& a : args) {
-      command += ' ';
-      AppendQuoted(command, a);
-    }
-    command += " >";
-    AppendQuoted(command, (dir / "stdout").string());
-    command += " 2>";
-    AppendQuoted(command, (dir / "stderr").string());
-    const int status = std::system(command.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = ReadText(dir / "stdout");
-    r.err = ReadText(dir / "stderr");
-    return r;
-  }
-
-  TempDir dir;
 };
 
 std::vector<std::string> ChannelNames(const std::filesystem::path& path) {
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) return {};
   return in->spec().channelnames;
-}
-
-bool Contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 TEST_F(Cli, NoArgumentsIsAUsageError) {

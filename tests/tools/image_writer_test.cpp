@@ -3,9 +3,11 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <thread>
 
 #include "core/error.h"
 #include "tests/tools/read_image.h"
@@ -165,6 +167,25 @@ TEST(WriteAovExr, NoAovsRequestedGivesRgbaOnly) {
   const ReadBack r = Read(dir / "rgba.exr");
   EXPECT_EQ(r.spec.channelnames, (Names{"R", "G", "B", "A"}));
   EXPECT_EQ(r.spec.z_channel, -1);
+}
+
+// No time of writing in the files (OpenImageIO would stamp EXR and TIFF): a frame written again
+// a second later is the same file, which --skip-existing's resumed runs rely on.
+TEST(ImageWriter, SameFrameGivesTheSameBytesWhenWrittenAgain) {
+  TempDir dir;
+  const FrameBuffers frame = SyntheticFrame(true, true);
+  const auto writeAll = [&](const std::string& tag) {
+    WriteBeautyImage((dir / (tag + ".png")).string(), frame);
+    WriteBeautyImage((dir / (tag + ".tif")).string(), frame);
+    WriteBeautyImage((dir / (tag + ".exr")).string(), frame);
+    WriteAovExr((dir / (tag + ".aov.exr")).string(), frame);
+  };
+  writeAll("a");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  writeAll("b");
+  for (const char* ext : {".png", ".tif", ".exr", ".aov.exr"})
+    EXPECT_EQ(ReadText(dir / (std::string("a") + ext)), ReadText(dir / (std::string("b") + ext)))
+        << ext;
 }
 
 TEST(ImageWriter, UnwritablePathThrowsIoErrorAndCreatesNothing) {

@@ -1,4 +1,10 @@
-# freemorph: the command line over fm_io and fm_anim.
-add_executable(freemorph main.cpp cli.cpp commands.cpp)
-target_link_libraries(freemorph PRIVATE fm_io fm_anim)
+# freemorph: the command line over fm_io and fm_anim. Everything but main() is fm_cli, so the
+# tests can reach the parts that have no command of their own (progress, the contact sheet).
+add_library(fm_cli STATIC bitmap_font.cpp check_command.cpp cli.cpp clip_frames.cpp commands.cpp
+                          contact_sheet.cpp encode_command.cpp progress.cpp render_command.cpp
+                          sheet_command.cpp)
+target_link_libraries(fm_cli PUBLIC fm_io fm_anim Threads::Threads)
+
+add_executable(freemorph main.cpp)
+target_link_libraries(freemorph PRIVATE fm_cli)
 target_compile_definitions(freemorph PRIVATE FM_VERSION="${PROJECT_VERSION}")

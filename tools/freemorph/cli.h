@@ -1,10 +1,13 @@
 #pragma once
 // The freemorph command line: what the user asked for, checked in full before anything runs.
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "anim/clip.h"
 #include "render_cpu/renderer.h"
+#include "tools/io/video_writer.h"
 
 namespace fm::cli {
 
@@ -15,6 +18,7 @@ enum class Exit : int {
   Usage = 2,
   InvalidScene = 3,
   Io = 4,
+  Mismatch = 5,     // check: a frame differs from the reference
   Cancelled = 130,  // 128 + SIGINT, as a shell reports a process killed by Ctrl-C
 };
 
@@ -24,21 +28,70 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class Command { Help, Version, Render, Validate, Info };
+enum class Command { Help, Version, Render, Encode, Check, Sheet, Validate, Info };
+
+// `--frames A-B[:STEP]` or `--frames N`: A, A + STEP, ... up to B.
+struct FrameSpec {
+  int first = 0, last = 0, step = 1;
+
+  std::vector<int> Expand() const;
+  std::string Text() const;  // as the user would write it
+};
 
 struct RenderOptions {
-  std::string beautyPath;  // empty: no beauty image (only when aovPath is given)
-  std::string aovPath;     // empty: no AOVs; otherwise settings.depth and .normal are on
+  // Beauty: an image, an image pattern with '#' (one file per frame) or a video (.mp4, .mkv).
+  // Empty: none when aovPath or hashPath is given, else <scene stem>.png for one frame and
+  // <scene stem>.####.png for several.
+  std::string beautyPath;
+  std::string aovPath;              // empty: no AOVs; otherwise settings.depth and .normal are on
+  std::string hashPath;             // empty: no framemd5
+  std::optional<FrameSpec> frames;  // empty: the clip's own range
   RenderSettings settings;
+  VideoSettings video;
   bool md5 = false;
   bool quiet = false;
+  bool skipExisting = false;
 };
+
+struct EncodeOptions {
+  std::string inputPattern;  // frames/frame.####.png
+  std::string outputPath;    // .mp4 or .mkv
+  FrameRate fps{24, 1};
+  std::optional<FrameSpec> frames;  // empty: every frame the pattern finds
+  VideoSettings video;
+  bool quiet = false;
+};
+
+struct CheckOptions {
+  std::string againstPath;          // the reference framemd5
+  std::string referenceFrames;      // pattern of the reference images; empty: hashes only
+  std::string diffPath;             // empty: <against stem>.diff.png beside it
+  std::optional<FrameSpec> frames;  // empty: every frame of the reference
+  RenderSettings settings;          // width 0: the reference's size
+  bool quiet = false;
+};
+
+struct SheetOptions {
+  std::string outputPath;  // empty: <scene stem>.sheet.png
+  std::optional<FrameSpec> frames;
+  int every = 0;            // 0: so that there are at most kSheetDefaultThumbnails
+  int columns = 0;          // 0: min(thumbnails, kSheetDefaultColumns)
+  RenderSettings settings;  // width 0: the scene's size, shrunk to kSheetDefaultWidth wide
+  bool quiet = false;
+};
+
+inline constexpr int kSheetDefaultThumbnails = 24;
+inline constexpr int kSheetDefaultColumns = 6;
+inline constexpr int kSheetDefaultWidth = 160;
 
 struct Invocation {
   Command command = Command::Help;
   std::string helpTopic;  // Help: "" for the overview, else a command name
-  std::string scenePath;  // Render, Validate, Info
-  RenderOptions render;   // Render
+  std::string scenePath;  // the SCENE or CLIP of Render, Check, Sheet, Validate, Info
+  RenderOptions render;
+  EncodeOptions encode;
+  CheckOptions check;
+  SheetOptions sheet;
 };
 
 // `args` excludes the program name. Throws UsageError.

@@ -9,33 +9,13 @@
 #include <fstream>
 #include <optional>
 
-#include "anim/scene_build.h"
-#include "anim/scene_loader.h"
-#include "core/error.h"
-#include "tools/io/atomic_file.h"
-#include "tools/io/frame_hash.h"
-#include "tools/io/image_writer.h"
+#include "anim/clip.h"
+#include "tools/freemorph/clip_frames.h"
 
 namespace fm::cli {
 namespace {
 
 constexpr int kCoefficientsPerQuadric = 10;
-
-// The loader reports an unreadable file as a scene problem; the command line calls it an I/O error
-// (exit 4), so look first.
-void CheckReadable(const std::string& path) {
-  std::error_code ec;
-  const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (ec) throw IoError(path, ec.message());
-  if (std::filesystem::is_directory(status)) throw IoError(path, "is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path, std::strerror(errno));
-}
-
-SceneData LoadScene(const std::string& scenePath) {
-  CheckReadable(scenePath);
-  return BuildScene(LoadSceneFile(scenePath));
-}
 
 // Six significant digits: for reading, not for reading back.
 std::string Num(double x) {
@@ -55,68 +35,34 @@ std::string Vec(const Vec3<double>& v) {
   return text;
 }
 
-// "tiles DONE/TOTAL" redrawn in place on a terminal, erased however the render ends.
-class ProgressLine {
- public:
-  explicit ProgressLine(std::ostream& err) : err_(err) {}
-  ~ProgressLine() { err_ << "\r\x1b[2K" << std::flush; }
-  ProgressLine(const ProgressLine&) = delete;
-  ProgressLine& operator=(const ProgressLine&) = delete;
-
-  void Show(int tilesDone, int tiles) {
-    err_ << "\rtiles " << tilesDone << "/" << tiles << std::flush;
-  }
-
- private:
-  std::ostream& err_;
-};
+// "24 fps", "30000/1001 fps (29.97)".
+std::string Rate(FrameRate rate) {
+  if (rate.den == 1) return std::to_string(rate.num) + " fps";
+  return std::to_string(rate.num) + "/" + std::to_string(rate.den) + " fps (" +
+         Num(rate.FramesPerSecond()) + ")";
+}
 
 std::string Bytes(std::uintmax_t n) { return std::to_string(n) + (n == 1 ? " byte" : " bytes"); }
 
 }  // namespace
 
-void RunRender(const std::string& scenePath, const RenderOptions& options,
-               const std::atomic<bool>& cancel, bool progressToErr, std::ostream& out,
-               std::ostream& err) {
-  const SceneData scene = LoadScene(scenePath);
-
-  // Claimed before rendering, so an unwritable destination fails in a moment, not after a render.
-  std::optional<AtomicFile> beauty, aov;
-  if (!options.beautyPath.empty()) beauty.emplace(options.beautyPath);
-  if (!options.aovPath.empty()) aov.emplace(options.aovPath);
-
-  RenderControl control;
-  control.cancel = &cancel;
-  std::optional<ProgressLine> progress;
-  if (progressToErr) {
-    progress.emplace(err);
-    control.progress = [&progress](int tilesDone, int tiles) { progress->Show(tilesDone, tiles); };
-  }
-  const FrameBuffers frame = RenderFrame(scene, options.settings, control);
-  progress.reset();
-
-  if (beauty) WriteBeautyImage(*beauty, frame);
-  if (aov) WriteAovExr(*aov, frame);
-  if (cancel.load()) throw Cancelled();
-  for (std::optional<AtomicFile>* file : {&beauty, &aov}) {
-    if (!*file) continue;
-    (*file)->Commit();
-    if (!options.quiet) out << "wrote " << (*file)->Target().string() << "\n";
-  }
-  if (options.md5) out << "md5 " << FrameMd5(frame) << "\n";
-  out << std::flush;
-}
-
-void RunValidate(const std::string& scenePath, std::ostream& out) {
-  LoadScene(scenePath);
-  out << scenePath << ": ok\n" << std::flush;
+void RunValidate(const std::string& clipPath, std::ostream& out) {
+  const Clip clip = LoadClip(clipPath);
+  clip.SceneAt(double(clip.Frames().first));
+  out << clipPath << ": ok\n" << std::flush;
 }
 
 void RunInfo(const std::string& scenePath, std::ostream& out) {
-  const SceneData scene = LoadScene(scenePath);
+  const Clip clip = LoadClip(scenePath);
+  const FrameRange frames = clip.Frames();
+  const SceneData scene = clip.SceneAt(double(frames.first));
   const CameraView<double>& cam = scene.camera;
 
   out << "scene: " << scenePath << "\n";
+  out << "frames: " << frames.first << "-" << frames.last << " (" << frames.Count()
+      << (frames.Count() == 1 ? " frame" : " frames") << ") at " << Rate(clip.Rate())
+      << (clip.Animated() ? "" : ", no timeline") << "; what follows is frame " << frames.first
+      << "\n";
   out << "image: " << scene.width << "x" << scene.height << "\n";
   out << "camera: ";
   if (cam.orthographic)

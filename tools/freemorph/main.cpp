@@ -38,6 +38,7 @@ int Code(Exit e) { return static_cast<int>(e); }
 int Run(const std::vector<std::string>& args) {
   using namespace fm::cli;
   const Invocation inv = ParseCommandLine(args);
+  const RunContext context{cancelRequested, ::isatty(STDERR_FILENO) == 1, std::cout, std::cerr};
   switch (inv.command) {
     case Command::Help:
       std::cout << HelpText(inv.helpTopic);
@@ -45,12 +46,21 @@ int Run(const std::vector<std::string>& args) {
     case Command::Version:
       std::cout << "freemorph " FM_VERSION "\n" << fm::LibraryVersions() << "\n";
       return Code(Exit::Ok);
-    case Command::Render: {
+    case Command::Render:
       CatchInterrupt();
-      const bool progress = !inv.render.quiet && ::isatty(STDERR_FILENO);
-      RunRender(inv.scenePath, inv.render, cancelRequested, progress, std::cout, std::cerr);
+      RunRender(inv.scenePath, inv.render, context);
       return Code(Exit::Ok);
-    }
+    case Command::Encode:
+      CatchInterrupt();
+      RunEncode(inv.encode, context);
+      return Code(Exit::Ok);
+    case Command::Check:
+      CatchInterrupt();
+      return Code(RunCheck(inv.scenePath, inv.check, context));
+    case Command::Sheet:
+      CatchInterrupt();
+      RunSheet(inv.scenePath, inv.sheet, context);
+      return Code(Exit::Ok);
     case Command::Validate:
       RunValidate(inv.scenePath, std::cout);
       return Code(Exit::Ok);

@@ -1,6 +1,7 @@
 #include "tools/io/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -86,6 +87,48 @@ void AtomicFile::Discard() noexcept {
   std::error_code ec;
   std::filesystem::remove(temp_, ec);  // nothing more to do if it is already gone
   temp_.clear();
+}
+
+std::optional<TempFileName> ParseTempFileName(const std::string& name) {
+  // .<stem>.partial-<pid>-<n><extension>, where the extension is empty or starts with '.'.
+  static const std::string kMark = ".partial-";
+  if (name.size() < 2 || name[0] != '.') return std::nullopt;
+  const std::size_t mark = name.rfind(kMark);
+  if (mark == std::string::npos || mark < 1) return std::nullopt;
+  std::size_t i = mark + kMark.size();
+  auto digits = [&](long long& value) {
+    const std::size_t begin = i;
+    value = 0;
+    while (i < name.size() && name[i] >= '0' && name[i] <= '9' && i - begin < 10)
+      value = value * 10 + (name[i++] - '0');
+    return i > begin;
+  };
+  long long pid = 0, counter = 0;
+  if (!digits(pid) || i >= name.size() || name[i] != '-') return std::nullopt;
+  ++i;
+  if (!digits(counter)) return std::nullopt;
+  const std::string extension = name.substr(i);
+  if (!extension.empty() && extension[0] != '.') return std::nullopt;
+  if (pid < 1 || pid > 0x7fffffff) return std::nullopt;
+  return TempFileName{name.substr(1, mark - 1) + extension, int(pid)};
+}
+
+std::vector<std::filesystem::path> RemoveStaleTempFiles(
+    const std::filesystem::path& folder, const std::function<bool(const std::string&)>& isOurs) {
+  std::vector<std::filesystem::path> removed;
+  const std::filesystem::path dir = folder.empty() ? "." : folder;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return removed;
+  std::filesystem::directory_iterator it(dir, ec);
+  if (ec) throw IoError(dir.string(), "cannot list: " + ec.message());
+  for (const std::filesystem::directory_entry& entry : it) {
+    const std::optional<TempFileName> temp = ParseTempFileName(entry.path().filename().string());
+    if (!temp || !isOurs(temp->targetName)) continue;
+    // kill(pid, 0) probes without signalling: ESRCH means no such process (EPERM: it runs).
+    if (temp->pid == ::getpid() || ::kill(temp->pid, 0) == 0 || errno != ESRCH) continue;
+    if (std::filesystem::remove(entry.path(), ec)) removed.push_back(entry.path());
+  }
+  return removed;
 }
 
 }  // namespace fm

@@ -49,11 +49,26 @@ void WriteWithOiio(const AtomicFile& file, const char* formatName, const OIIO::I
   if (!out->close()) throw IoError(target, out->geterror());
 }
 
+// An 8-bit sRGB RGB spec. PNGs also say their pixels are square (a pHYs chunk of 1:1, unit
+// unknown), so FFmpeg reads them with a sample aspect ratio of 1/1 rather than 0/1 (unknown)
+// and `ffmpeg -i frame.%04d.png -f framemd5` gives framemd5.h's `#sar 0: 1/1` line.
+OIIO::ImageSpec Srgb8Spec(int width, int height, const char* formatName) {
+  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  if (std::string(formatName) == "png") {
+    spec.attribute("XResolution", 1.0f);
+    spec.attribute("YResolution", 1.0f);
+  }
+  // OpenImageIO stamps TIFFs (and EXRs) with the time of writing unless told a date; an empty
+  // one keeps the bytes of a frame the same from run to run.
+  spec.attribute("DateTime", "");
+  return spec;
+}
+
 void WriteSrgb8(const AtomicFile& file, const char* formatName, const FrameBuffers& frame) {
   CheckFrame(frame);
   const std::vector<std::uint8_t> rgb = ToSrgb8(frame);
-  OIIO::ImageSpec spec(frame.width, frame.height, 3, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:ColorSpace", "sRGB");
+  const OIIO::ImageSpec spec = Srgb8Spec(frame.width, frame.height, formatName);
   WriteWithOiio(file, formatName, spec, OIIO::TypeDesc::UINT8, rgb.data());
 }
 
@@ -87,6 +102,7 @@ void WriteLinearExr(const AtomicFile& file, const FrameBuffers& frame, bool aovs
   spec.z_channel = depth ? 4 : -1;
   spec.attribute("oiio:ColorSpace", "Linear");
   spec.attribute("compression", "zip");
+  spec.attribute("DateTime", "");  // no capDate of the time of writing: see Srgb8Spec
   WriteWithOiio(file, "openexr", spec, OIIO::TypeDesc::FLOAT, data.data());
 }
 
@@ -130,6 +146,35 @@ void WriteBeautyImage(const std::string& path, const FrameBuffers& frame) {
 
 void WriteBeautyPng(const AtomicFile& file, const FrameBuffers& frame) {
   WriteSrgb8(file, "png", frame);
+}
+
+void WriteRgb8Image(const AtomicFile& file, const Rgb8Image& image) {
+  const std::string path = file.Target().string();
+  const char* formatName = nullptr;
+  switch (BeautyFormatFor(path)) {
+    case ImageFormat::Png:
+      formatName = "png";
+      break;
+    case ImageFormat::Jpeg:
+      formatName = "jpeg";
+      break;
+    case ImageFormat::Tiff:
+      formatName = "tiff";
+      break;
+    case ImageFormat::Exr:
+      throw ValueError(path + ": an 8-bit picture is written as .png, .tif or .jpg, not .exr");
+  }
+  if (image.width < 1 || image.height < 1 ||
+      image.rgb.size() != std::size_t(image.width) * std::size_t(image.height) * 3)
+    throw ValueError(path + ": image buffer does not match its size");
+  const OIIO::ImageSpec spec = Srgb8Spec(image.width, image.height, formatName);
+  WriteWithOiio(file, formatName, spec, OIIO::TypeDesc::UINT8, image.rgb.data());
+}
+
+void WriteRgb8Image(const std::string& path, const Rgb8Image& image) {
+  if (BeautyFormatFor(path) == ImageFormat::Exr)  // refuse before creating anything
+    throw ValueError(path + ": an 8-bit picture is written as .png, .tif or .jpg, not .exr");
+  WriteAndCommit(path, [&](const AtomicFile& file) { WriteRgb8Image(file, image); });
 }
 
 void WriteBeautyPng(const std::string& path, const FrameBuffers& frame) {

@@ -9,6 +9,7 @@
 
 #include "render_cpu/frame.h"
 #include "tools/io/atomic_file.h"
+#include "tools/io/rgb8_image.h"
 
 namespace fm {
 
@@ -32,5 +33,11 @@ void WriteBeautyPng(const std::string& path, const FrameBuffers& frame);
 // frame.HasNormal() (unit world normal, 0 where nothing was hit).
 void WriteAovExr(const AtomicFile& file, const FrameBuffers& frame);
 void WriteAovExr(const std::string& path, const FrameBuffers& frame);
+
+// An 8-bit RGB picture (a contact sheet, a difference image) as PNG, TIFF or JPEG by extension.
+// Throws ValueError for another extension (EXR included) or an image whose buffer does not match
+// its size, IoError when the library cannot write.
+void WriteRgb8Image(const AtomicFile& file, const Rgb8Image& image);
+void WriteRgb8Image(const std::string& path, const Rgb8Image& image);
 
 }  // namespace fm
