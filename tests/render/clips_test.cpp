@@ -2,6 +2,7 @@
 // tests/golden/clips.md5 (regenerate with scripts/update-goldens, see docs/TESTING.md).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -18,6 +19,7 @@ struct Golden {
   std::string md5;
 };
 
+// "clip frame WxH md5" per line; '#' starts a comment.
 std::map<std::string, Golden> ReadGoldens() {
   std::map<std::string, Golden> goldens;
   std::ifstream in("tests/golden/clips.md5");
@@ -25,21 +27,21 @@ std::map<std::string, Golden> ReadGoldens() {
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
     std::istringstream fields(line);
-    std::string clip, size, md5;
-    fields >> clip >> size >> md5;
+    std::string clip, frame, size, md5;
+    fields >> clip >> frame >> size >> md5;
     Golden g{};
     if (std::sscanf(size.c_str(), "%dx%d", &g.width, &g.height) != 2) continue;
     g.md5 = md5;
-    goldens[clip] = g;
+    goldens[clip + " frame " + frame] = g;
   }
   return goldens;
 }
 
 TEST(Clips, EveryClipLoadsAndRendersWithBothMethods) {
-  const std::vector<std::string> clips = test::ClipFiles();
-  ASSERT_GE(clips.size(), 7u);
-  for (const std::string& clip : clips) {
-    const SceneData scene = test::LoadClip(clip);
+  ASSERT_GE(test::ClipFiles().size(), 10u);
+  for (const test::ClipFrame& cf : test::ClipSampleFrames()) {
+    const std::string clip = cf.Name();
+    const SceneData& scene = cf.scene;
     for (Method method : {Method::Exact, Method::March}) {
       RenderSettings s;
       s.trace.method = method;
@@ -53,18 +55,36 @@ TEST(Clips, EveryClipLoadsAndRendersWithBothMethods) {
   }
 }
 
+// With FM_UPDATE_GOLDENS=1 (scripts/update-goldens) the fingerprints are written instead of
+// compared: the one way tests/golden/clips.md5 changes.
+void WriteGoldens(const std::vector<test::ClipFrame>& frames) {
+  const int width = 96, height = 72;
+  std::ofstream out("tests/golden/clips.md5");
+  out << "# clip frame size md5-of-8-bit-RGB: exact, double (scripts/update-goldens)\n";
+  for (const test::ClipFrame& cf : frames) {
+    RenderSettings s;
+    s.width = width;
+    s.height = height;
+    out << cf.clip << " " << cf.frame << " " << width << "x" << height << " "
+        << FrameMd5(RenderFrame(cf.scene, s)) << "\n";
+  }
+  ASSERT_TRUE(out.good());
+}
+
 TEST(Clips, PixelsMatchTheGoldenFingerprints) {
+  const std::vector<test::ClipFrame> frames = test::ClipSampleFrames();
+  if (const char* update = std::getenv("FM_UPDATE_GOLDENS"); update && std::string(update) == "1")
+    WriteGoldens(frames);
   const auto goldens = ReadGoldens();
-  const std::vector<std::string> clips = test::ClipFiles();
-  for (const std::string& clip : clips) {
-    const auto it = goldens.find(clip);
-    ASSERT_NE(it, goldens.end()) << clip << " has no golden line; run scripts/update-goldens";
+  for (const test::ClipFrame& cf : frames) {
+    const auto it = goldens.find(cf.Name());
+    ASSERT_NE(it, goldens.end()) << cf.Name() << " has no golden line; run scripts/update-goldens";
     RenderSettings s;
     s.width = it->second.width;
     s.height = it->second.height;
-    EXPECT_EQ(FrameMd5(RenderFrame(test::LoadClip(clip), s)), it->second.md5) << clip;
+    EXPECT_EQ(FrameMd5(RenderFrame(cf.scene, s)), it->second.md5) << cf.Name();
   }
-  EXPECT_EQ(goldens.size(), clips.size()) << "golden lines for clips that no longer exist";
+  EXPECT_EQ(goldens.size(), frames.size()) << "golden lines for frames no longer sampled";
 }
 
 }  // namespace

@@ -46,8 +46,9 @@ template <class Object> Sampled SampleObject(const Object& object, const Ray<dou
 }
 
 TEST(ExactAgainstSampling, NoPixelWhereSamplingFindsASurfaceThatExactMisses) {
-  for (const std::string& clip : test::ClipFiles()) {
-    SceneData scene = test::LoadClip(clip);
+  for (const test::ClipFrame& cf : test::ClipSampleFrames()) {
+    const std::string clip = cf.Name();
+    SceneData scene = cf.scene;
     scene.camera.width = 48;
     scene.camera.height = 36;
     const FlatScene<double> flat(scene);

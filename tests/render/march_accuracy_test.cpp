@@ -39,12 +39,12 @@ Agreement Compare(const SceneData& scene, const MarchSettings& march) {
 }
 
 TEST(MarchAccuracy, DefaultSettingsDisagreeWithExactOnAtMostOnePixelInAThousand) {
-  for (const std::string& clip : test::ClipFiles()) {
-    const Agreement a = Compare(test::LoadClip(clip), MarchSettings{});
+  for (const test::ClipFrame& cf : test::ClipSampleFrames()) {
+    const Agreement a = Compare(cf.scene, MarchSettings{});
     const double share = double(a.disagree) / double(a.pixels);
     std::printf("%s: %zu of %zu pixels disagree (%.4f%%), %zu hits, max depth error %.3g\n",
-                clip.c_str(), a.disagree, a.pixels, 100 * share, a.hits, a.maxDepthError);
-    EXPECT_LE(share, 0.001) << clip;
+                cf.Name().c_str(), a.disagree, a.pixels, 100 * share, a.hits, a.maxDepthError);
+    EXPECT_LE(share, 0.001) << cf.Name();
   }
 }
 

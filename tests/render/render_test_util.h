@@ -1,22 +1,52 @@
 #pragma once
+// The example clips as the render tests see them: every file in clips/, each at a few frames.
 #include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "anim/scene_build.h"
-#include "anim/scene_loader.h"
+#include "anim/clip.h"
 
 namespace fm::test {
 
 inline std::vector<std::string> ClipFiles() {
   std::vector<std::string> files;
   for (const auto& entry : std::filesystem::directory_iterator("clips"))
-    if (entry.path().extension() == ".yaml") files.push_back("clips/" + entry.path().filename().string());
+    if (entry.path().extension() == ".yaml")
+      files.push_back("clips/" + entry.path().filename().string());
   std::sort(files.begin(), files.end());
   return files;
 }
 
-inline SceneData LoadClip(const std::string& path) { return BuildScene(LoadSceneFile(path)); }
+// A clip's first frame (a static scene's only frame).
+inline SceneData LoadClip(const std::string& path) {
+  const Clip clip = LoadClipFile(path);
+  return clip.SceneAt(clip.Frames().first);
+}
+
+struct ClipFrame {
+  std::string clip;
+  int frame;
+  SceneData scene;
+
+  std::string Name() const { return clip + " frame " + std::to_string(frame); }
+};
+
+// Each clip at its first frame and, when animated, at a middle and its last frame.
+inline std::vector<ClipFrame> ClipSampleFrames() {
+  std::vector<ClipFrame> frames;
+  for (const std::string& path : ClipFiles()) {
+    const Clip clip = LoadClipFile(path);
+    const FrameRange range = clip.Frames();
+    std::vector<int> picks = {range.first};
+    if (clip.Animated()) {
+      picks.push_back(range.first + range.Count() / 2);
+      picks.push_back(range.last);
+    }
+    picks.erase(std::unique(picks.begin(), picks.end()), picks.end());
+    for (int f : picks) frames.push_back({path, f, clip.SceneAt(f)});
+  }
+  return frames;
+}
 
 }  // namespace fm::test
