@@ -14,3 +14,7 @@ foreach(name cli_test cli_sequence_test)
   target_compile_definitions(${name} PRIVATE FM_FREEMORPH_EXE="$<TARGET_FILE:freemorph>")
   add_dependencies(${name} freemorph)
 endforeach()
+
+fm_add_test(golden_framemd5_test SOURCES golden_framemd5_test.cpp)
+target_compile_definitions(golden_framemd5_test PRIVATE FM_FREEMORPH_EXE="$<TARGET_FILE:freemorph>")
+add_dependencies(golden_framemd5_test freemorph)
