@@ -105,11 +105,7 @@ Exit RunCheck(const std::string& clipPath, const CheckOptions& options, const Ru
   std::optional<FrameProgress> progress;
   progress.emplace(run.err, run.Progress(options.quiet), int(frames.size()));
   const std::function<FrameBuffers(int, const std::atomic<bool>&)> render =
-      [&](int index, const std::atomic<bool>& stop) {
-        RenderControl control;
-        control.cancel = &stop;
-        return RenderFrame(clip.SceneAt(double(frames[std::size_t(index)])), settings, control);
-      };
+      FrameRenderer(clip, frames, settings);
   const std::function<void(int, FrameBuffers&)> compare = [&](int index, FrameBuffers& frame) {
     const int number = frames[std::size_t(index)];
     Rgb8Image rendered(frame.width, frame.height);

@@ -41,4 +41,13 @@ void RenderSize(const Clip& clip, const RenderSettings& settings, int& width, in
   height = settings.height > 0 ? settings.height : clip.Scene().image.height;
 }
 
+std::function<FrameBuffers(int, const std::atomic<bool>&)> FrameRenderer(
+    const Clip& clip, const std::vector<int>& frames, const RenderSettings& settings) {
+  return [&clip, &frames, settings](int index, const std::atomic<bool>& stop) {
+    RenderControl control;
+    control.cancel = &stop;
+    return RenderFrame(clip.SceneAt(double(frames[std::size_t(index)])), settings, control);
+  };
+}
+
 }  // namespace fm::cli

@@ -1,5 +1,7 @@
 #pragma once
 // What the rendering commands share: loading a clip, choosing its frames, the render size.
+#include <atomic>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,5 +23,10 @@ std::vector<int> SelectFrames(const Clip& clip, const std::optional<FrameSpec>& 
 
 // The size frames render at: --size, else the scene's image size.
 void RenderSize(const Clip& clip, const RenderSettings& settings, int& width, int& height);
+
+// Renders frames[index] of the clip, stopping when `stop` is set: the producer of the frame
+// pipeline for commands that render a list of frames.
+std::function<FrameBuffers(int, const std::atomic<bool>&)> FrameRenderer(
+    const Clip& clip, const std::vector<int>& frames, const RenderSettings& settings);
 
 }  // namespace fm::cli

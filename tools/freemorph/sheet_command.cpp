@@ -43,11 +43,7 @@ void RunSheet(const std::string& clipPath, const SheetOptions& options, const Ru
   std::optional<FrameProgress> progress;
   progress.emplace(run.err, run.Progress(options.quiet), int(frames.size()));
   const std::function<FrameBuffers(int, const std::atomic<bool>&)> render =
-      [&](int index, const std::atomic<bool>& stop) {
-        RenderControl control;
-        control.cancel = &stop;
-        return RenderFrame(clip.SceneAt(double(frames[std::size_t(index)])), settings, control);
-      };
+      FrameRenderer(clip, frames, settings);
   const std::function<void(int, FrameBuffers&)> place = [&](int index, FrameBuffers& frame) {
     Rgb8Image thumb(frame.width, frame.height);
     thumb.rgb = ToSrgb8(frame);
