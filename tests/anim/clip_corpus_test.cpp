@@ -6,15 +6,13 @@
 // run from the repository root, and review the difference before keeping it.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "anim/clip.h"
 #include "anim/scene_loader.h"
+#include "diagnostic_corpus.h"
 
 namespace fm {
 namespace {
@@ -22,21 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* kCorpus = "tests/data/bad_clips";
-
-std::vector<std::string> CorpusFiles() {
-  std::vector<std::string> names;
-  for (const fs::directory_entry& e : fs::directory_iterator(fs::path(FM_SOURCE_DIR) / kCorpus))
-    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-std::vector<std::string> ReadLines(const fs::path& path) {
-  std::ifstream in(path);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
 
 std::vector<Diagnostic> Diagnostics(const std::string& path) {
   try {
@@ -55,15 +38,7 @@ class BadClip : public ::testing::TestWithParam<std::string> {
 
 TEST_P(BadClip, GivesExactlyTheExpectedDiagnostics) {
   const std::string expectedPath = std::string(kCorpus) + "/" + GetParam() + ".expected";
-  std::vector<std::string> actual;
-  for (const Diagnostic& d : Diagnostics(Yaml())) actual.push_back(d.Format());
-  ASSERT_FALSE(actual.empty()) << Yaml() << " loaded without error";
-  if (const char* update = std::getenv("FM_UPDATE_EXPECTED"); update && *update == '1') {
-    std::ofstream out(expectedPath);
-    for (const std::string& line : actual) out << line << '\n';
-  }
-  ASSERT_TRUE(fs::exists(expectedPath)) << expectedPath << " is missing";
-  EXPECT_EQ(actual, ReadLines(expectedPath));
+  test::ExpectExactDiagnostics(Yaml(), expectedPath, test::FormatAll(Diagnostics(Yaml())));
 }
 
 TEST_P(BadClip, ReportsInFileOrderWithPositions) {
@@ -84,38 +59,34 @@ TEST_P(BadClip, TheSceneReaderRefusesItToo) {
   EXPECT_THROW(LoadSceneFile(Yaml()), ConfigError);
 }
 
-INSTANTIATE_TEST_SUITE_P(BadClips, BadClip, ::testing::ValuesIn(CorpusFiles()),
+INSTANTIATE_TEST_SUITE_P(BadClips, BadClip, ::testing::ValuesIn(test::CorpusFiles(kCorpus)),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            return info.param;
                          });
 
 TEST(BadClips, CorpusCoversEveryKindOfProblem) {
-  const std::vector<std::string> files = CorpusFiles();
-  for (const char* name : {"target_unknown",
-                           "keys_out_of_order",
-                           "frames_reversed",
-                           "frames_malformed",
-                           "frames_missing",
-                           "frames_count",
-                           "fps_zero",
-                           "fps_negative",
-                           "fps_malformed",
-                           "fps_zero_denominator",
-                           "fps_text",
-                           "bezier_handles",
-                           "interpolation_unknown",
-                           "value_shape",
-                           "integer_interpolated",
-                           "morph_unknown_object",
-                           "state_mismatch",
-                           "track_overlap",
-                           "key_value_rules",
-                           "timeline_structure",
-                           "objects_new_keys",
-                           "several_errors"})
-    EXPECT_NE(std::find(files.begin(), files.end(), name), files.end()) << name;
-  for (const std::string& f : files)
-    EXPECT_TRUE(fs::exists(fs::path(FM_SOURCE_DIR) / kCorpus / (f + ".expected"))) << f;
+  test::ExpectCorpusCovers(kCorpus, {"target_unknown",
+                                     "keys_out_of_order",
+                                     "frames_reversed",
+                                     "frames_malformed",
+                                     "frames_missing",
+                                     "frames_count",
+                                     "fps_zero",
+                                     "fps_negative",
+                                     "fps_malformed",
+                                     "fps_zero_denominator",
+                                     "fps_text",
+                                     "bezier_handles",
+                                     "interpolation_unknown",
+                                     "value_shape",
+                                     "integer_interpolated",
+                                     "morph_unknown_object",
+                                     "state_mismatch",
+                                     "track_overlap",
+                                     "key_value_rules",
+                                     "timeline_structure",
+                                     "objects_new_keys",
+                                     "several_errors"});
 }
 
 }  // namespace

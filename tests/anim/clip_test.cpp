@@ -15,6 +15,7 @@
 #include "anim/scene_loader.h"
 #include "anim/timeline.h"
 #include "core/affine.h"
+#include "doc_examples.h"
 #include "scene_data_bits.h"
 
 namespace fm {
@@ -297,20 +298,7 @@ timeline:
 TEST(Clip, TheFormatsExamplesLoadAndEveryFrameBuilds) {
   std::ifstream in(fs::path(FM_SOURCE_DIR) / "docs/CLIP_FORMAT.md");
   ASSERT_TRUE(in) << "docs/CLIP_FORMAT.md";
-  std::vector<std::string> blocks;
-  std::string line, block;
-  bool inYaml = false;
-  while (std::getline(in, line)) {
-    if (!inYaml && line == "```yaml") {
-      inYaml = true;
-      block.clear();
-    } else if (inYaml && line == "```") {
-      inYaml = false;
-      if (block.rfind("format: 1", 0) == 0) blocks.push_back(block);
-    } else if (inYaml) {
-      block += line + "\n";
-    }
-  }
+  const std::vector<std::string> blocks = test::CompleteYamlExamples(in);
   EXPECT_GE(blocks.size(), 3u);
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     try {

@@ -15,6 +15,7 @@
 
 #include "anim/scene_loader.h"
 #include "core/bounds.h"
+#include "doc_examples.h"
 
 namespace fm {
 namespace {
@@ -475,20 +476,7 @@ TEST(SceneBuild, TheFormatsExampleLoadsAndBuilds) {
 TEST(SceneBuild, TheReferenceExamplesLoadAndBuild) {
   std::ifstream in(std::filesystem::path(FM_SOURCE_DIR) / "docs/SCENE_FORMAT.md");
   ASSERT_TRUE(in) << "docs/SCENE_FORMAT.md";
-  std::vector<std::string> blocks;
-  std::string line, block;
-  bool inYaml = false;
-  while (std::getline(in, line)) {
-    if (!inYaml && line == "```yaml") {
-      inYaml = true;
-      block.clear();
-    } else if (inYaml && line == "```") {
-      inYaml = false;
-      if (block.rfind("format: 1", 0) == 0) blocks.push_back(block);
-    } else if (inYaml) {
-      block += line + "\n";
-    }
-  }
+  const std::vector<std::string> blocks = test::CompleteYamlExamples(in);
   EXPECT_GE(blocks.size(), 2u);
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     try {

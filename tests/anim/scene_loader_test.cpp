@@ -8,16 +8,12 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "anim/scene_build.h"
+#include "diagnostic_corpus.h"
 
 namespace fm {
 namespace {
@@ -29,28 +25,11 @@ const char* kCorpus = "tests/data/bad_scenes";
 // Messages name files by the path given to the loader, relative to the repository root.
 void EnterSourceDir() { fs::current_path(FM_SOURCE_DIR); }
 
-std::vector<std::string> CorpusFiles() {
-  std::vector<std::string> names;
-  for (const fs::directory_entry& e : fs::directory_iterator(fs::path(FM_SOURCE_DIR) / kCorpus))
-    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-std::vector<std::string> ReadLines(const fs::path& path) {
-  std::ifstream in(path);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
 std::vector<std::string> DiagnosticLines(const std::string& path) {
   try {
     LoadSceneFile(path);
   } catch (const ConfigError& e) {
-    std::vector<std::string> lines;
-    for (const Diagnostic& d : e.Diagnostics()) lines.push_back(d.Format());
-    return lines;
+    return test::FormatAll(e.Diagnostics());
   }
   return {};
 }
@@ -63,14 +42,7 @@ TEST_P(Corpus, GivesExactlyTheExpectedDiagnostics) {
   EnterSourceDir();
   const std::string yaml = std::string(kCorpus) + "/" + GetParam() + ".yaml";
   const std::string expectedPath = std::string(kCorpus) + "/" + GetParam() + ".expected";
-  const std::vector<std::string> actual = DiagnosticLines(yaml);
-  ASSERT_FALSE(actual.empty()) << yaml << " loaded without error";
-  if (const char* update = std::getenv("FM_UPDATE_EXPECTED"); update && *update == '1') {
-    std::ofstream out(expectedPath);
-    for (const std::string& line : actual) out << line << '\n';
-  }
-  ASSERT_TRUE(fs::exists(expectedPath)) << expectedPath << " is missing";
-  EXPECT_EQ(actual, ReadLines(expectedPath));
+  test::ExpectExactDiagnostics(yaml, expectedPath, DiagnosticLines(yaml));
 }
 
 TEST_P(Corpus, ReportsInFileOrder) {
@@ -94,38 +66,34 @@ TEST_P(Corpus, ReportsInFileOrder) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(BadScenes, Corpus, ::testing::ValuesIn(CorpusFiles()),
+INSTANTIATE_TEST_SUITE_P(BadScenes, Corpus, ::testing::ValuesIn(test::CorpusFiles(kCorpus)),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            return info.param;
                          });
 
 TEST(SceneLoader, CorpusCoversEveryKindOfProblem) {
-  const std::vector<std::string> files = CorpusFiles();
-  for (const char* name : {"unknown_key",
-                           "duplicate_key",
-                           "wrong_type_string",
-                           "wrong_type_map_for_list",
-                           "quoted_number",
-                           "missing_required",
-                           "non_finite",
-                           "number_spelling",
-                           "camera_up_parallel",
-                           "image_zero_size",
-                           "image_over_pixel_limit",
-                           "bad_radius",
-                           "degree_range",
-                           "coefficient_count",
-                           "unknown_type",
-                           "unbounded_object",
-                           "too_many_perturbations",
-                           "several_errors",
-                           "format_missing",
-                           "format_wrong",
-                           "material_undefined",
-                           "syntax_error"})
-    EXPECT_NE(std::find(files.begin(), files.end(), name), files.end()) << name;
-  for (const std::string& f : files)
-    EXPECT_TRUE(fs::exists(fs::path(FM_SOURCE_DIR) / kCorpus / (f + ".expected"))) << f;
+  test::ExpectCorpusCovers(kCorpus, {"unknown_key",
+                                     "duplicate_key",
+                                     "wrong_type_string",
+                                     "wrong_type_map_for_list",
+                                     "quoted_number",
+                                     "missing_required",
+                                     "non_finite",
+                                     "number_spelling",
+                                     "camera_up_parallel",
+                                     "image_zero_size",
+                                     "image_over_pixel_limit",
+                                     "bad_radius",
+                                     "degree_range",
+                                     "coefficient_count",
+                                     "unknown_type",
+                                     "unbounded_object",
+                                     "too_many_perturbations",
+                                     "several_errors",
+                                     "format_missing",
+                                     "format_wrong",
+                                     "material_undefined",
+                                     "syntax_error"});
 }
 
 TEST(SceneLoader, SeveralErrorsAreAllReported) {

@@ -13,10 +13,10 @@
 namespace fm {
 namespace {
 
+using test::Names;
 using test::ReadText;
 using test::TempDir;
 using test::WriteText;
-using Names = std::vector<std::string>;
 
 TEST(AtomicFile, TempFileSitsBesideTheTargetAndKeepsTheExtension) {
   TempDir dir;

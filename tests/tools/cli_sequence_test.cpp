@@ -20,10 +20,10 @@ namespace fm {
 namespace {
 
 using test::Contains;
+using test::Names;
 using test::ReadText;
 using test::Result;
 using test::WriteText;
-using Names = std::vector<std::string>;
 
 const char kScene[] =
     "format: 1\n"

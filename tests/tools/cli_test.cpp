@@ -1,10 +1,8 @@
 // Runs the built freemorph command on scenes written to a temporary directory and checks exit
 // codes, output and which files appear.
 #include <OpenImageIO/imageio.h>
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,10 +21,9 @@
 namespace fm {
 namespace {
 
+using test::Names;
 using test::ReadText;
-using test::TempDir;
 using test::WriteText;
-using Names = std::vector<std::string>;
 
 const char kGoodScene[] =
     "format: 1\n"
@@ -205,22 +202,11 @@ TEST_F(Cli, AovAloneWritesNoBeauty) {
 // render starts: the moment to press Ctrl-C.
 TEST_F(Cli, InterruptCancelsWithStatus130AndWritesNothing) {
   WriteText(Work("big.png"), "an earlier image");
-  const std::string exe = FM_FREEMORPH_EXE;
   std::vector<std::string> args = {
-      exe, "render", Work("good.yaml").string(), "-q", "--size", "2000x1500", "--threads", "1"};
+      "render", Work("good.yaml").string(), "-q", "--size", "2000x1500", "--threads", "1"};
   args.insert(args.end(), {"-o", Work("big.png").string(), "--aov", Work("big.exr").string()});
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, (dir / "stdout").c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, (dir / "stderr").c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
+  const pid_t pid = Spawn(args);
+  ASSERT_FALSE(HasFailure()) << "the command did not start";
 
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (WorkNames().size() < 5 && std::chrono::steady_clock::now() < deadline)

@@ -13,10 +13,10 @@
 namespace fm {
 namespace {
 
+using test::Names;
 using test::ReadText;
 using test::TempDir;
 using test::WriteText;
-using Names = std::vector<std::string>;
 
 // Written by FFmpeg 5.1 (libavformat 59.27.100) for three 4x3 RGB24 frames (all 0; the bytes
 // 0, 1, ..., 35; all 255) at 30000/1001 fps:

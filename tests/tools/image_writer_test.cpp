@@ -16,10 +16,10 @@
 namespace fm {
 namespace {
 
+using test::Names;
 using test::ReadText;
 using test::TempDir;
 using test::WriteText;
-using Names = std::vector<std::string>;
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 

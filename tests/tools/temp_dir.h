@@ -11,6 +11,9 @@
 
 namespace fm::test {
 
+// Names of files, as TempDir::Names lists them.
+using Names = std::vector<std::string>;
+
 class TempDir {
  public:
   TempDir() {

@@ -13,12 +13,12 @@
 namespace fm {
 namespace {
 
+using test::Names;
 using test::ReadText;
 using test::ReadVideo;
 using test::TempDir;
 using test::VideoReadBack;
 using test::WriteText;
-using Names = std::vector<std::string>;
 
 constexpr FrameRate kNtsc{30000, 1001};
 
