@@ -10,7 +10,8 @@ clip=${1:-clips/orbit.yaml}
 fm=${2:-build/release/tools/freemorph/freemorph}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-seconds() { local t0 t1; t0=$(date +%s.%N); "$@" >/dev/null 2>&1; t1=$(date +%s.%N); echo "$t1 - $t0" | bc; }
+calc() { awk "BEGIN { printf \"%.6f\", $1 }"; }
+seconds() { local t0 t1; t0=$(date +%s.%N); "$@" >/dev/null 2>&1; t1=$(date +%s.%N); calc "$t1 - $t0"; }
 range=$("$fm" info "$clip" | sed -n 's/^frames: \(.*\); what follows.*/\1/p')
 "$fm" render "$clip" -o "$tmp/frame.####.png" --quiet
 render=$(seconds "$fm" render "$clip" --hash "$tmp/render.framemd5" --quiet)
@@ -22,7 +23,7 @@ echo "| stage | seconds | ms/frame |"
 echo "|---|---:|---:|"
 for stage in render encode total; do
   s=${!stage}
-  printf '| %s | %.2f | %.1f |\n' "$stage" "$s" "$(echo "$s * 1000 / $frames" | bc -l)"
+  printf '| %s | %.2f | %.1f |\n' "$stage" "$s" "$(calc "$s * 1000 / $frames")"
 done
-larger=$(echo "if ($render > $encode) $render else $encode" | bc -l)
-printf 'total / max(render, encode) = %.3f\n' "$(echo "$total / $larger" | bc -l)"
+larger=$(calc "($render > $encode) ? $render : $encode")
+printf 'total / max(render, encode) = %.3f\n' "$(calc "$total / $larger")"
