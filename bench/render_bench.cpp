@@ -1,5 +1,5 @@
 // Renders scenes with every method and precision and prints time per frame and throughput.
-// Usage: render_bench [--size WxH] [--repeat N] [--threads N] [--steps N] SCENE...
+// Usage: render_bench [--size WxH] [--repeat N] [--threads N] [--steps N] [--no-prune] SCENE...
 // Each configuration is rendered once to warm up, then N times; the median is reported.
 #include <algorithm>
 #include <chrono>
@@ -18,12 +18,14 @@ namespace {
 
 struct Options {
   int width = 1920, height = 1080, repeat = 3, threads = 0, steps = 0;
+  bool prune = true;
   std::vector<std::string> scenes;
 };
 
 int Usage() {
   std::fprintf(stderr,
-               "usage: render_bench [--size WxH] [--repeat N] [--threads N] [--steps N] SCENE...\n");
+               "usage: render_bench [--size WxH] [--repeat N] [--threads N] [--steps N] [--no-prune] "
+               "SCENE...\n");
   return 2;
 }
 
@@ -66,6 +68,8 @@ int main(int argc, char** argv) {
       const char* v = value();
       if (!v) return Usage();
       opt.steps = std::atoi(v);
+    } else if (a == "--no-prune") {
+      opt.prune = false;
     } else if (a.rfind("--", 0) == 0) {
       return Usage();
     } else {
@@ -92,6 +96,7 @@ int main(int argc, char** argv) {
         if (opt.steps > 0) s.trace.march.steps = opt.steps;
         s.precision = precision;
         s.threads = opt.threads;
+        s.prune = opt.prune;
         s.width = opt.width;
         s.height = opt.height;
         std::size_t hits = 0;

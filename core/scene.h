@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "bounds.h"
 #include "scene_view.h"
 
 namespace fm {
@@ -43,8 +44,10 @@ template <class T> class FlatScene {
   explicit FlatScene(const SceneData& scene) {
     // All perturbations first: the views point into this vector, which must not grow after.
     auto append = [&](const FreeFormData& ff) {
-      for (const Perturbation<double>& p : ff.perturbations)
+      for (const Perturbation<double>& p : ff.perturbations) {
         perturbations_.push_back(p.template Cast<T>());
+        supports_.push_back(Support(p.quadric));
+      }
     };
     for (const FreeFormData& ff : scene.objects) append(ff);
     for (const MorphData& m : scene.morphs) {
@@ -82,8 +85,23 @@ template <class T> class FlatScene {
 
   const SceneView<T>& View() const { return view_; }
 
+  // The box of {Q >= 0} of a perturbation of this scene's view: where it can contribute.
+  const Box<T>& SupportOf(const Perturbation<T>* p) const {
+    return supports_[std::size_t(p - perturbations_.data())];
+  }
+  std::size_t PerturbationCount() const { return perturbations_.size(); }
+
  private:
+  static Box<T> Support(const Quadric<double>& q) {
+    const QuadricSetBounds b = BoundsOfQuadricSet(q);
+    const T inf = Infinity<T>();
+    if (b.kind == QuadricSetKind::Empty) return {Vec3<T>(inf), Vec3<T>(-inf)};
+    if (b.kind == QuadricSetKind::Unbounded) return {Vec3<T>(-inf), Vec3<T>(inf)};
+    return b.box.Cast<T>();
+  }
+
   std::vector<Perturbation<T>> perturbations_;
+  std::vector<Box<T>> supports_;  // parallel to perturbations_
   std::vector<FreeFormView<T>> objects_;
   std::vector<MorphView<T>> morphs_;
   std::vector<MaterialView<T>> materials_;

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/render_pixel.h"
+#include "core/tile_cull.h"
 
 namespace fm {
 namespace {
@@ -17,15 +18,66 @@ struct Tiling {
   int Count() const { return columns * rows; }
 };
 
-template <class T>
-void RenderTile(const SceneView<T>& scene, const TraceSettings& trace, const Tiling& tiling,
-                int tile, FrameBuffers& out) {
+// The scene as one tile sees it: each object keeps only the perturbations whose support the
+// tile's rays can meet. Storage is per worker and sized once, so pruning allocates nothing per
+// tile.
+template <class T> class TileScene {
+ public:
+  explicit TileScene(const FlatScene<T>& flat) : flat_(flat) {
+    const SceneView<T>& v = flat.View();
+    perturbations_.resize(flat.PerturbationCount());
+    objects_.resize(std::size_t(v.objectCount));
+    morphs_.resize(std::size_t(v.morphCount));
+  }
+
+  const SceneView<T>& Prune(PixelRect rect) {
+    view_ = flat_.View();
+    std::size_t used = 0;
+    auto prune = [&](const FreeFormView<T>& ff) {
+      FreeFormView<T> out = ff;
+      out.perturbations = perturbations_.data() + used;
+      out.perturbationCount = 0;
+      for (int i = 0; i < ff.perturbationCount; ++i) {
+        const Perturbation<T>& p = ff.perturbations[i];
+        if (BoxMayCoverPixels(view_.camera, flat_.SupportOf(&p), rect)) {
+          perturbations_[used++] = p;
+          ++out.perturbationCount;
+        }
+      }
+      return out;
+    };
+    for (int k = 0; k < view_.objectCount; ++k) objects_[std::size_t(k)] = prune(view_.objects[k]);
+    for (int k = 0; k < view_.morphCount; ++k) {
+      MorphView<T> m = view_.morphs[k];
+      m.from = prune(m.from);
+      m.to = prune(m.to);
+      morphs_[std::size_t(k)] = m;
+    }
+    view_.objects = objects_.data();
+    view_.morphs = morphs_.data();
+    return view_;
+  }
+
+ private:
+  const FlatScene<T>& flat_;
+  std::vector<Perturbation<T>> perturbations_;
+  std::vector<FreeFormView<T>> objects_;
+  std::vector<MorphView<T>> morphs_;
+  SceneView<T> view_;
+};
+
+PixelRect TileRect(const Tiling& tiling, int tile) {
   const int x0 = (tile % tiling.columns) * tiling.tileSize;
   const int y0 = (tile / tiling.columns) * tiling.tileSize;
-  const int x1 = std::min(x0 + tiling.tileSize, tiling.width);
-  const int y1 = std::min(y0 + tiling.tileSize, tiling.height);
-  for (int j = y0; j < y1; ++j) {
-    for (int i = x0; i < x1; ++i) {
+  return {x0, y0, std::min(x0 + tiling.tileSize, tiling.width),
+          std::min(y0 + tiling.tileSize, tiling.height)};
+}
+
+template <class T>
+void RenderTile(const SceneView<T>& scene, const TraceSettings& trace, const Tiling& tiling,
+                PixelRect r, FrameBuffers& out) {
+  for (int j = r.y0; j < r.y1; ++j) {
+    for (int i = r.x0; i < r.x1; ++i) {
       const PixelResult<T> px = RenderPixel(scene, trace, i, j);
       const std::size_t idx = std::size_t(j) * std::size_t(tiling.width) + std::size_t(i);
       float* rgba = &out.rgba[idx * 4];
@@ -54,6 +106,7 @@ void RenderAll(const SceneData& scene, const RenderSettings& settings, const Til
   std::atomic<bool> stopped{false};
   std::mutex progressMutex;
   auto worker = [&] {
+    TileScene<T> tileScene(flat);
     for (;;) {
       if (control.cancel && control.cancel->load(std::memory_order_relaxed)) {
         stopped = true;
@@ -61,7 +114,8 @@ void RenderAll(const SceneData& scene, const RenderSettings& settings, const Til
       }
       const int tile = next.fetch_add(1);
       if (tile >= tiling.Count()) return;
-      RenderTile(view, settings.trace, tiling, tile, out);
+      const PixelRect rect = TileRect(tiling, tile);
+      RenderTile(settings.prune ? tileScene.Prune(rect) : view, settings.trace, tiling, rect, out);
       const int finished = done.fetch_add(1) + 1;
       if (control.progress) {
         std::lock_guard<std::mutex> lock(progressMutex);

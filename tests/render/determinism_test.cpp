@@ -46,5 +46,27 @@ TEST(Determinism, SameBitsForAnyThreadCountAndTileSize) {
   }
 }
 
+TEST(Determinism, PerTilePruningChangesNoBits) {
+  // Dropping a perturbation from a tile whose rays never meet its support removes only terms
+  // that are exactly zero and roots that do not exist: the frame must be the same to the bit.
+  for (const test::ClipFrame& cf : test::ClipSampleFrames()) {
+    for (Method method : {Method::Exact, Method::March}) {
+      for (Precision precision : {Precision::Double, Precision::Float}) {
+        RenderSettings s;
+        s.trace.method = method;
+        s.precision = precision;
+        s.width = 160;
+        s.height = 90;
+        s.tileSize = 8;
+        s.depth = s.normal = true;
+        s.prune = false;
+        const FrameBuffers whole = RenderFrame(cf.scene, s);
+        s.prune = true;
+        ExpectSameBits(whole, RenderFrame(cf.scene, s), cf.Name());
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fm

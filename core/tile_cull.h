@@ -1,0 +1,52 @@
+#pragma once
+// Per-tile pruning: a perturbation contributes only where Q_i > 0, so a tile whose rays never
+// enter {Q_i >= 0} can drop it. The test projects the set's box onto the image: a ray through a
+// pixel outside the projection of the box cannot meet the set, so along it Q_i < 0 everywhere and
+// has no root: dropping the perturbation changes neither the breaks, nor any value, nor the bits.
+#include "box.h"
+#include "camera.h"
+
+namespace fm {
+
+// Pixels [x0, x1) × [y0, y1).
+struct PixelRect {
+  int x0, y0, x1, y1;
+};
+
+// False only when no ray through a pixel centre of `rect` can meet `box`. Conservative: a box
+// reaching behind the camera, or an infinite one, may cover any tile.
+template <class T>
+FM_CPU_GPU inline bool BoxMayCoverPixels(const CameraView<T>& cam, const Box<T>& box,
+                                         PixelRect rect) {
+  if (box.Empty()) return false;
+  const T w = T(cam.width), h = T(cam.height);
+  T iLo = Infinity<T>(), iHi = -Infinity<T>(), jLo = Infinity<T>(), jHi = -Infinity<T>();
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3<T> p((corner & 1) ? box.hi.x : box.lo.x, (corner & 2) ? box.hi.y : box.lo.y,
+                    (corner & 4) ? box.hi.z : box.lo.z);
+    if (!(IsFinite(p.x) && IsFinite(p.y) && IsFinite(p.z))) return true;
+    const Vec3<T> v = p - cam.position;
+    T u, s;  // the camera's u and v of the point (CameraRay's inverse)
+    if (cam.orthographic) {
+      u = glm::dot(v, cam.right) / cam.halfHeight;
+      s = glm::dot(v, cam.up) / cam.halfHeight;
+    } else {
+      const T z = glm::dot(v, cam.forward);
+      if (!(z > T(0))) return true;
+      u = glm::dot(v, cam.right) / (z * cam.tanHalfFovY);
+      s = glm::dot(v, cam.up) / (z * cam.tanHalfFovY);
+    }
+    // u = (2(i+½)/W − 1)·(W/H), v = 1 − 2(j+½)/H, solved for the pixel coordinates.
+    const T i = (u * (h / w) + T(1)) * T(0.5) * w - T(0.5);
+    const T j = (T(1) - s) * T(0.5) * h - T(0.5);
+    iLo = Min(iLo, i);
+    iHi = Max(iHi, i);
+    jLo = Min(jLo, j);
+    jHi = Max(jHi, j);
+  }
+  // The projection of a box is inside the hull of its corners' projections; a margin of one
+  // pixel absorbs rounding.
+  return iHi >= T(rect.x0 - 1) && iLo <= T(rect.x1) && jHi >= T(rect.y0 - 1) && jLo <= T(rect.y1);
+}
+
+}  // namespace fm
