@@ -30,11 +30,13 @@ int Usage() {
 }
 
 double MedianMs(const fm::SceneData& scene, const fm::RenderSettings& settings, int repeat,
-                std::size_t& hits) {
+                std::size_t& hits, fm::RenderStats& stats) {
   std::vector<double> ms;
   for (int r = 0; r <= repeat; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
-    const fm::FrameBuffers frame = fm::RenderFrame(scene, settings);
+    fm::RenderControl control;
+    control.stats = &stats;
+    const fm::FrameBuffers frame = fm::RenderFrame(scene, settings, control);
     const auto t1 = std::chrono::steady_clock::now();
     if (r == 0) {  // warm-up run
       hits = 0;
@@ -77,8 +79,9 @@ int main(int argc, char** argv) {
     }
   }
   if (opt.scenes.empty()) return Usage();
-  std::printf("| scene | method | precision | ms/frame | Mpixel/s | hit pixels |\n");
-  std::printf("|---|---|---|---:|---:|---:|\n");
+  std::printf(
+      "| scene | method | precision | ms/frame | Mpixel/s | hit pixels | perturbations/pixel |\n");
+  std::printf("|---|---|---|---:|---:|---:|---:|\n");
   for (const std::string& path : opt.scenes) {
     fm::SceneData scene;
     try {
@@ -100,11 +103,13 @@ int main(int argc, char** argv) {
         s.width = opt.width;
         s.height = opt.height;
         std::size_t hits = 0;
-        const double ms = MedianMs(scene, s, opt.repeat, hits);
-        std::printf("| %s | %s | %s | %.1f | %.2f | %zu |\n", name,
+        fm::RenderStats stats;
+        const double ms = MedianMs(scene, s, opt.repeat, hits, stats);
+        std::printf("| %s | %s | %s | %.1f | %.2f | %zu | %.2f of %.0f |\n", name,
                     method == fm::Method::Exact ? "exact" : "march",
                     precision == fm::Precision::Double ? "double" : "float", ms,
-                    double(opt.width) * opt.height / (ms * 1e3), hits);
+                    double(opt.width) * opt.height / (ms * 1e3), hits,
+                    stats.activePerturbationsPerPixel, stats.perturbationsPerPixel);
         std::fflush(stdout);
       }
     }

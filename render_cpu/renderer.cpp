@@ -1,6 +1,7 @@
 #include "render_cpu/renderer.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -30,6 +31,9 @@ template <class T> class TileScene {
     morphs_.resize(std::size_t(v.morphCount));
   }
 
+  // Perturbations kept by the last Prune, over all objects.
+  std::size_t Kept() const { return kept_; }
+
   const SceneView<T>& Prune(PixelRect rect) {
     view_ = flat_.View();
     std::size_t used = 0;
@@ -55,6 +59,7 @@ template <class T> class TileScene {
     }
     view_.objects = objects_.data();
     view_.morphs = morphs_.data();
+    kept_ = used;
     return view_;
   }
 
@@ -64,6 +69,7 @@ template <class T> class TileScene {
   std::vector<FreeFormView<T>> objects_;
   std::vector<MorphView<T>> morphs_;
   SceneView<T> view_;
+  std::size_t kept_ = 0;
 };
 
 PixelRect TileRect(const Tiling& tiling, int tile) {
@@ -103,6 +109,7 @@ void RenderAll(const SceneData& scene, const RenderSettings& settings, const Til
   const SceneView<T>& view = flat.View();
   std::atomic<int> next{0};
   std::atomic<int> done{0};
+  std::atomic<std::uint64_t> activeSum{0};  // Σ over tiles of kept perturbations × tile pixels
   std::atomic<bool> stopped{false};
   std::mutex progressMutex;
   auto worker = [&] {
@@ -115,7 +122,10 @@ void RenderAll(const SceneData& scene, const RenderSettings& settings, const Til
       const int tile = next.fetch_add(1);
       if (tile >= tiling.Count()) return;
       const PixelRect rect = TileRect(tiling, tile);
-      RenderTile(settings.prune ? tileScene.Prune(rect) : view, settings.trace, tiling, rect, out);
+      const SceneView<T>& tileView = settings.prune ? tileScene.Prune(rect) : view;
+      const std::uint64_t kept = settings.prune ? tileScene.Kept() : flat.PerturbationCount();
+      activeSum += kept * std::uint64_t(rect.x1 - rect.x0) * std::uint64_t(rect.y1 - rect.y0);
+      RenderTile(tileView, settings.trace, tiling, rect, out);
       const int finished = done.fetch_add(1) + 1;
       if (control.progress) {
         std::lock_guard<std::mutex> lock(progressMutex);
@@ -130,6 +140,11 @@ void RenderAll(const SceneData& scene, const RenderSettings& settings, const Til
   worker();
   for (std::thread& t : pool) t.join();
   if (stopped) throw Cancelled();
+  if (control.stats) {
+    const double pixels = double(tiling.width) * double(tiling.height);
+    control.stats->activePerturbationsPerPixel = double(activeSum.load()) / pixels;
+    control.stats->perturbationsPerPixel = double(flat.PerturbationCount());
+  }
 }
 
 }  // namespace

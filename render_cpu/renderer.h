@@ -25,9 +25,18 @@ struct RenderSettings {
   bool normal = false;  // fill FrameBuffers::normal
 };
 
+// What a render evaluated, for benchmarks and `info`.
+struct RenderStats {
+  // Perturbations each pixel's rays had to consider, summed over objects (morphs count both
+  // ends), averaged over the image: with pruning, only those whose support reaches the tile.
+  double activePerturbationsPerPixel = 0;
+  double perturbationsPerPixel = 0;  // the same without pruning: every perturbation
+};
+
 struct RenderControl {
   const std::atomic<bool>* cancel = nullptr;           // set to stop; the render throws Cancelled
   std::function<void(int tilesDone, int tiles)> progress;  // called from worker threads, serialised
+  RenderStats* stats = nullptr;                        // filled when given
 };
 
 // Throws ValueError for settings out of range, Cancelled when stopped.

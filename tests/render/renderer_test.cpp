@@ -134,6 +134,35 @@ TEST(Renderer, ProgressReachesEveryTile) {
   EXPECT_EQ(last, total);
 }
 
+TEST(Renderer, StatsCountThePerturbationsEachPixelConsiders) {
+  // A perturbation of radius 0.2 on the sphere's right edge reaches only the tiles around it.
+  const SceneData scene = FromText(R"(format: 1
+image: {width: 64, height: 64}
+camera: {type: orthographic, position: [0, 0, 4], look_at: [0, 0, 0], up: [0, 1, 0], height: 4}
+objects:
+  - freeform:
+      base: {shape: sphere, center: [0, 0, 0], radius: 1}
+      perturbations:
+        - {shape: sphere, center: [1, 0, 0], radius: 0.2, factor: 1}
+        - {shape: sphere, center: [0, 1, 0], radius: 0.2, factor: -1}
+)");
+  RenderSettings s;
+  s.tileSize = 8;
+  RenderStats stats;
+  RenderControl control;
+  control.stats = &stats;
+  RenderFrame(scene, s, control);
+  EXPECT_EQ(stats.perturbationsPerPixel, 2.0);
+  // At 16 pixels per unit the first support's box covers pixel columns 44.8–51.2 and rows
+  // 28.8–35.2 (the second's likewise): with the one-pixel margin each touches 2×2 tiles of
+  // 8×8, so at most 2 · 4 · 64 pixel-perturbations over 4096 pixels.
+  EXPECT_GT(stats.activePerturbationsPerPixel, 0.0);
+  EXPECT_LE(stats.activePerturbationsPerPixel, 2.0 * 4 * 64 / 4096);
+  s.prune = false;
+  RenderFrame(scene, s, control);
+  EXPECT_EQ(stats.activePerturbationsPerPixel, 2.0);
+}
+
 TEST(Renderer, RejectsBadSettings) {
   const SceneData scene = FromText(kSphere);
   RenderSettings s;
