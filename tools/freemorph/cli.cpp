@@ -385,29 +385,28 @@ bool WantsHelp(const std::vector<std::string>& args, std::size_t first) {
   return false;
 }
 
+// The value of `flag` as one of two names: `first` or `second`, mapped to their values.
+template <class E>
+E ParseChoice(const std::string& flag, ArgReader& reader, const char* first, E firstValue,
+              const char* second, E secondValue) {
+  const std::string v = reader.Value(flag);
+  if (v == first) return firstValue;
+  if (v == second) return secondValue;
+  throw UsageError(flag + ": '" + v + "' is not " + first + " or " + second);
+}
+
 // The flags every rendering command shares. False for a flag that is not one of them.
 bool ParseRenderSetting(const std::string& flag, ArgReader& reader, RenderSettings& s) {
   if (flag == "--method") {
-    const std::string v = reader.Value(flag);
-    if (v == "exact")
-      s.trace.method = Method::Exact;
-    else if (v == "march")
-      s.trace.method = Method::March;
-    else
-      throw UsageError("--method: '" + v + "' is not exact or march");
+    s.trace.method = ParseChoice(flag, reader, "exact", Method::Exact, "march", Method::March);
   } else if (flag == "--steps") {
     s.trace.march.steps = ParseInt(flag, reader.Value(flag), 1, std::numeric_limits<int>::max());
   } else if (flag == "--bisections") {
     s.trace.march.bisections =
         ParseInt(flag, reader.Value(flag), 0, std::numeric_limits<int>::max());
   } else if (flag == "--precision") {
-    const std::string v = reader.Value(flag);
-    if (v == "double")
-      s.precision = Precision::Double;
-    else if (v == "float")
-      s.precision = Precision::Float;
-    else
-      throw UsageError("--precision: '" + v + "' is not float or double");
+    s.precision =
+        ParseChoice(flag, reader, "float", Precision::Float, "double", Precision::Double);
   } else if (flag == "--threads") {
     s.threads = ParseInt(flag, reader.Value(flag), 0, 4096);
   } else if (flag == "--tile") {
@@ -423,13 +422,7 @@ bool ParseRenderSetting(const std::string& flag, ArgReader& reader, RenderSettin
 // --codec, --crf, --preset. False for another flag.
 bool ParseVideoSetting(const std::string& flag, ArgReader& reader, VideoSettings& v) {
   if (flag == "--codec") {
-    const std::string c = reader.Value(flag);
-    if (c == "h264")
-      v.codec = VideoCodec::H264;
-    else if (c == "ffv1")
-      v.codec = VideoCodec::Ffv1;
-    else
-      throw UsageError("--codec: '" + c + "' is not h264 or ffv1");
+    v.codec = ParseChoice(flag, reader, "h264", VideoCodec::H264, "ffv1", VideoCodec::Ffv1);
   } else if (flag == "--crf") {
     v.crf = ParseInt(flag, reader.Value(flag), 0, 51);
   } else if (flag == "--preset") {
