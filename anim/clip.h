@@ -1,30 +1,14 @@
 #pragma once
 // A clip: a scene plus a timeline of keyframed tracks (docs/CLIP_FORMAT.md). Evaluating the clip
 // at a frame applies every track to the scene description and builds the result.
-#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "anim/frame_rate.h"
 #include "anim/scene_desc.h"
 #include "core/scene.h"
 
 namespace fm {
-
-// Frames per second as a rational: 24, 30000/1001.
-struct FrameRate {
-  std::int64_t num = 24;
-  std::int64_t den = 1;
-
-  double FramesPerSecond() const { return double(num) / double(den); }
-};
-
-// Inclusive frame numbers.
-struct FrameRange {
-  int first = 0;
-  int last = 0;
-
-  int Count() const { return last - first + 1; }
-};
 
 struct Track;     // defined in anim/timeline.h
 struct ClipDesc;  // defined in anim/scene_loader.h

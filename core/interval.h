@@ -79,13 +79,13 @@ template <class T> FM_CPU_GPU inline Interval<T> PowInt(Interval<T> a, int k) {
   return r;
 }
 
-template <class T> FM_CPU_GPU inline Interval<T> Hull(const Box<T>& b, int axis) {
+template <class T> FM_CPU_GPU inline Interval<T> AxisRange(const Box<T>& b, int axis) {
   return {b.lo[axis], b.hi[axis], false};
 }
 
 // The range of a quadric over a box, squares taken as squares.
 template <class T> FM_CPU_GPU inline Interval<T> QuadricRange(const Quadric<T>& q, const Box<T>& b) {
-  const Interval<T> x = Hull(b, 0), y = Hull(b, 1), z = Hull(b, 2);
+  const Interval<T> x = AxisRange(b, 0), y = AxisRange(b, 1), z = AxisRange(b, 2);
   const T* c = q.c;
   return c[kXX] * Square(x) + c[kYY] * Square(y) + c[kZZ] * Square(z) + c[kXY] * (x * y) +
          c[kXZ] * (x * z) + c[kYZ] * (y * z) + c[kX] * x + c[kY] * y + c[kZ] * z +

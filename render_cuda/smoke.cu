@@ -64,9 +64,7 @@ std::vector<double> RenderDepthOnDevice(const SceneData& sceneIn, const TraceSet
     view.materials = Upload(view.materials, scene.materials.size(), owned);
     view.lights = Upload(view.lights, std::size_t(view.lightCount), owned);
     const std::size_t pixels = std::size_t(scene.width) * std::size_t(scene.height);
-    double* depth = Upload<double>(nullptr, 0, owned);
-    FM_CUDA_CHECK(cudaFree(depth));
-    owned.pop_back();
+    double* depth = nullptr;
     FM_CUDA_CHECK(cudaMalloc(&depth, sizeof(double) * pixels));
     owned.push_back(depth);
     const dim3 block(16, 8);

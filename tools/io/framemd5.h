@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "anim/clip.h"
+#include "anim/frame_rate.h"
 #include "tools/io/atomic_file.h"
 
 namespace fm {

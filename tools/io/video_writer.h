@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "anim/clip.h"
+#include "anim/frame_rate.h"
 #include "render_cpu/frame.h"
 #include "tools/io/rgb8_image.h"
 
