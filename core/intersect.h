@@ -7,16 +7,24 @@
 
 namespace fm {
 
-enum class Method : int { Exact, March };
+enum class Method : int { Exact, March, Interval };
 
 struct MarchSettings {
   int steps = 128;      // uniform samples over the ray's span inside the bounds
   int bisections = 24;  // bisections of the first bracket that changes sign
 };
 
+// Interval bisection along t: a segment is dropped only when its interval bound proves the
+// function negative on it, so no crossing is ever skipped; the search stops at the first
+// segment shorter than `tolerance` times the ray's span inside the object's box.
+struct IntervalSettings {
+  double tolerance = 1e-5;
+};
+
 struct TraceSettings {
   Method method = Method::Exact;
   MarchSettings march;
+  IntervalSettings interval;
 };
 
 // Sorts a short array in place (insertion sort: no allocation, same order on every device).

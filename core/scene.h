@@ -6,6 +6,7 @@
 
 #include "bounds.h"
 #include "scene_view.h"
+#include "tree.h"
 
 namespace fm {
 
@@ -26,6 +27,16 @@ struct MorphData {
   double s = 0.0;
 };
 
+// A density-function tree in world coordinates: `nodes` in postfix order (TreeNode::leaf indexes
+// `leaves`), transforms already applied to every leaf's coefficients.
+struct TreeData {
+  std::string name;
+  std::vector<TreeNode<double>> nodes;
+  std::vector<FreeFormData> leaves;  // each leaf's `bounds` is its own solid's box
+  Box<double> bounds;                // world box containing the tree's solid
+  int material = 0;
+};
+
 struct SceneData {
   int width = 640, height = 480;
   Vec3<double> background{0.0};
@@ -35,6 +46,7 @@ struct SceneData {
   std::vector<MaterialView<double>> materials;
   std::vector<FreeFormData> objects;  // rendered first, in order
   std::vector<MorphData> morphs;     // then these
+  std::vector<TreeData> trees;       // then these
 };
 
 // The scene in precision T as flat arrays, and the SceneView over them. Holds the storage the
