@@ -13,9 +13,12 @@ inline constexpr int kMaxPerturbations = 64;
 template <class T> struct Perturbation {
   Quadric<T> quadric;
   T factor;
+  // Known to be positive wherever this copy is used (per-tile pruning proved it): added without
+  // the max(·, 0) test, and its Q has no root to split a ray at.
+  bool positive = false;
 
   template <class U> FM_CPU_GPU Perturbation<U> Cast() const {
-    return {quadric.template Cast<U>(), U(factor)};
+    return {quadric.template Cast<U>(), U(factor), positive};
   }
 };
 
@@ -27,6 +30,9 @@ template <class T> struct FreeFormView {
   int degree;
   Box<T> bounds;  // world box containing the whole solid
   int material;
+  // The coefficients are in coordinates p − origin: an object far from the world origin is
+  // evaluated near its own, where the terms of Q do not cancel.
+  Vec3<T> origin{T(0)};
 };
 
 template <class T> FM_CPU_GPU inline T PowInt(T x, int k) {
@@ -35,22 +41,26 @@ template <class T> FM_CPU_GPU inline T PowInt(T x, int k) {
   return r;
 }
 
-template <class T> FM_CPU_GPU inline T FreeFormValue(const FreeFormView<T>& ff, Vec3<T> p) {
+template <class T> FM_CPU_GPU inline T FreeFormValue(const FreeFormView<T>& ff, Vec3<T> world) {
+  const Vec3<T> p = world - ff.origin;
   T value = ff.base.Value(p);
   for (int i = 0; i < ff.perturbationCount; ++i) {
-    const T q = ff.perturbations[i].quadric.Value(p);
-    if (q > T(0)) value += ff.perturbations[i].factor * PowInt(q, ff.degree);
+    const Perturbation<T>& pi = ff.perturbations[i];
+    const T q = pi.quadric.Value(p);
+    if (pi.positive || q > T(0)) value += pi.factor * PowInt(q, ff.degree);
   }
   return value;
 }
 
 // ∇F + Σ f_i k Q_i^(k-1) ∇Q_i over the i with Q_i > 0.
-template <class T> FM_CPU_GPU inline Vec3<T> FreeFormGradient(const FreeFormView<T>& ff, Vec3<T> p) {
+template <class T>
+FM_CPU_GPU inline Vec3<T> FreeFormGradient(const FreeFormView<T>& ff, Vec3<T> world) {
+  const Vec3<T> p = world - ff.origin;
   Vec3<T> g = ff.base.Gradient(p);
   for (int i = 0; i < ff.perturbationCount; ++i) {
     const Quadric<T>& q = ff.perturbations[i].quadric;
     const T v = q.Value(p);
-    if (v > T(0)) {
+    if (ff.perturbations[i].positive || v > T(0)) {
       const T w = ff.perturbations[i].factor * T(ff.degree) * PowInt(v, ff.degree - 1);
       g += w * q.Gradient(p);
     }

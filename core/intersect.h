@@ -1,9 +1,10 @@
 #pragma once
 // Ray–free-form intersection: the first entry into the solid {F' >= 0} along o + t d, t in
 // [tMin, tMax]. `exact` isolates roots on the polynomial pieces; `march` is the seed's uniform
-// stepping with bisection.
+// stepping with bisection; `interval` bisects t, dropping only segments proven outside.
 #include "morph.h"
 #include "polynomial.h"
+#include "tree.h"
 
 namespace fm {
 
@@ -45,16 +46,19 @@ template <class T> struct RayRestriction {
   Quadratic<T> base;
   Quadratic<T> perturbation[kMaxPerturbations];
   T factor[kMaxPerturbations];
+  bool positive[kMaxPerturbations];  // positive all along the ray: no max, no breaks
   int count;
   int degree;
 
-  FM_CPU_GPU void Set(const FreeFormView<T>& ff, Vec3<T> o, Vec3<T> d) {
+  FM_CPU_GPU void Set(const FreeFormView<T>& ff, Vec3<T> world, Vec3<T> d) {
+    const Vec3<T> o = world - ff.origin;
     base = ff.base.OnRay(o, d);
     count = ff.perturbationCount;
     degree = ff.degree;
     for (int i = 0; i < count; ++i) {
       perturbation[i] = ff.perturbations[i].quadric.OnRay(o, d);
       factor[i] = ff.perturbations[i].factor;
+      positive[i] = ff.perturbations[i].positive;
     }
   }
 
@@ -62,7 +66,7 @@ template <class T> struct RayRestriction {
     T value = base(t);
     for (int i = 0; i < count; ++i) {
       const T q = perturbation[i](t);
-      if (q > T(0)) value += factor[i] * PowInt(q, degree);
+      if (positive[i] || q > T(0)) value += factor[i] * PowInt(q, degree);
     }
     return value;
   }
@@ -77,7 +81,8 @@ template <class T> struct RayRestriction {
       if (roots >= 2 && r1 > tMin && r1 < tMax && r1 != r0) breaks[n++] = r1;
     };
     add(base);
-    for (int i = 0; i < count; ++i) add(perturbation[i]);
+    for (int i = 0; i < count; ++i)
+      if (!positive[i]) add(perturbation[i]);
     return n;
   }
 
@@ -87,7 +92,7 @@ template <class T> struct RayRestriction {
   FM_CPU_GPU bool Candidate(T mid, bool* active) const {
     bool candidate = base(mid) >= T(0);
     for (int i = 0; i < count; ++i) {
-      active[i] = perturbation[i](mid) > T(0);
+      active[i] = positive[i] || perturbation[i](mid) > T(0);
       candidate |= active[i] && factor[i] > T(0);
     }
     return candidate;
@@ -123,6 +128,16 @@ template <class T> struct RayRestriction {
 
   // Whether F' may be >= 0 at t: false is a proof that it is not.
   FM_CPU_GPU bool MayBeInside(T t) const { return base(t) >= T(0) && (*this)(t) >= T(0); }
+
+  // Contains F'(t) for every t in [ta, tb].
+  FM_CPU_GPU Interval<T> Range(T ta, T tb) const {
+    Interval<T> r = QuadraticRange(base, ta, tb);
+    for (int i = 0; i < count; ++i) {
+      const Interval<T> q = QuadraticRange(perturbation[i], ta, tb);
+      if (q.hi > T(0)) r = r + PerturbationTermRange(q, factor[i], degree);
+    }
+    return r;
+  }
 };
 
 // A function morph along the ray: (1 − s)·F_from(t) + s·F_to(t) with s in (0, 1), again
@@ -151,6 +166,10 @@ template <class T> struct MorphRestriction {
   }
 
   FM_CPU_GPU bool MayBeInside(T t) const { return (*this)(t) >= T(0); }
+
+  FM_CPU_GPU Interval<T> Range(T ta, T tb) const {
+    return (T(1) - s) * from.Range(ta, tb) + s * to.Range(ta, tb);
+  }
 };
 
 // Most breaks any restriction can produce: both sides of a morph, base and perturbations, two
@@ -213,6 +232,50 @@ FM_CPU_GPU inline bool FirstEntryMarch(const Restriction& r, T tMin, T tMax,
   return false;
 }
 
+// Deepest bisection of the interval search: 2^-64 of the span is below double resolution.
+inline constexpr int kMaxBisectionDepth = 64;
+
+// The tolerance `exact` uses on trees, whose blends are not piecewise polynomial: bisection to
+// within a few ulps of the span.
+template <class T> FM_CPU_GPU inline T ExactTreeTolerance() { return T(256) * Epsilon<T>(); }
+
+// Interval bisection along t, front to back: a segment whose range is negative is dropped (it
+// provably holds no solid), one whose range is non-negative is entered at its start, any other
+// is halved until shorter than tolerance · (tMax − tMin), and then reported by its midpoint. No
+// segment that may hold a crossing is ever skipped; a reported hit may be a near miss within the
+// tolerance.
+template <class T, class RangeOn>
+FM_CPU_GPU inline bool FirstEntryInterval(const RangeOn& range, T tMin, T tMax, T tolerance,
+                                          T& tHit) {
+  const T minWidth = tolerance * (tMax - tMin);
+  T los[kMaxBisectionDepth + 2], his[kMaxBisectionDepth + 2];
+  int depth[kMaxBisectionDepth + 2];
+  int top = 0;
+  los[0] = tMin;
+  his[0] = tMax;
+  depth[0] = 0;
+  top = 1;
+  while (top > 0) {
+    --top;
+    const T a = los[top], b = his[top];
+    const int level = depth[top];
+    const Interval<T> f = range(a, b);
+    if (!f.maybeNaN && f.hi < T(0)) continue;
+    if (!f.maybeNaN && f.lo >= T(0)) {
+      tHit = a;
+      return true;
+    }
+    const T m = T(0.5) * (a + b);
+    if (b - a <= minWidth || level >= kMaxBisectionDepth || !(m > a && m < b)) {
+      tHit = m;
+      return true;
+    }
+    los[top] = m, his[top] = b, depth[top] = level + 1, ++top;
+    los[top] = a, his[top] = m, depth[top] = level + 1, ++top;
+  }
+  return false;
+}
+
 template <class T>
 FM_CPU_GPU inline bool IntersectExact(const FreeFormView<T>& ff, Vec3<T> o, Vec3<T> d, T tMin,
                                       T tMax, T& tHit) {
@@ -231,11 +294,27 @@ FM_CPU_GPU inline bool IntersectMarch(const FreeFormView<T>& ff, Vec3<T> o, Vec3
   return FirstEntryMarch(r, tMin, tMax, s, tHit);
 }
 
+// The first entry into {R >= 0} by the method the settings name.
+template <class T, class Restriction>
+FM_CPU_GPU inline bool FirstEntry(const Restriction& r, const TraceSettings& s, T tMin, T tMax,
+                                  T& tHit) {
+  switch (s.method) {
+    case Method::March: return FirstEntryMarch(r, tMin, tMax, s.march, tHit);
+    case Method::Interval:
+      return FirstEntryInterval([&](T a, T b) { return r.Range(a, b); }, tMin, tMax,
+                                T(s.interval.tolerance), tHit);
+    case Method::Exact: break;
+  }
+  return FirstEntryExact(r, tMin, tMax, tHit);
+}
+
 template <class T>
 FM_CPU_GPU inline bool Intersect(const FreeFormView<T>& ff, const TraceSettings& s, Vec3<T> o,
                                  Vec3<T> d, T tMin, T tMax, T& tHit) {
-  if (s.method == Method::March) return IntersectMarch(ff, o, d, tMin, tMax, s.march, tHit);
-  return IntersectExact(ff, o, d, tMin, tMax, tHit);
+  if (!ClipRayToBox(ff.bounds, o, d, tMin, tMax)) return false;
+  RayRestriction<T> r;
+  r.Set(ff, o, d);
+  return FirstEntry(r, s, tMin, tMax, tHit);
 }
 
 // A morph at s = 0 or s = 1 is exactly one of its ends, bit for bit: it is traced as that end.
@@ -249,8 +328,23 @@ FM_CPU_GPU inline bool Intersect(const MorphView<T>& m, const TraceSettings& s, 
   r.from.Set(m.from, o, d);
   r.to.Set(m.to, o, d);
   r.s = m.s;
-  if (s.method == Method::March) return FirstEntryMarch(r, tMin, tMax, s.march, tHit);
-  return FirstEntryExact(r, tMin, tMax, tHit);
+  return FirstEntry(r, s, tMin, tMax, tHit);
+}
+
+// A tree along the ray: `march` samples its value; `interval` bisects its range; `exact`, as a
+// tree of blends is not piecewise polynomial, bisects its range to ExactTreeTolerance.
+template <class T>
+FM_CPU_GPU inline bool Intersect(const TreeView<T>& tree, const TraceSettings& s, Vec3<T> o,
+                                 Vec3<T> d, T tMin, T tMax, T& tHit) {
+  if (!ClipRayToBox(tree.bounds, o, d, tMin, tMax)) return false;
+  if (s.method == Method::March) {
+    return FirstEntryMarch([&](T t) { return TreeValue(tree, o + t * d); }, tMin, tMax, s.march,
+                           tHit);
+  }
+  const T tolerance =
+      s.method == Method::Interval ? T(s.interval.tolerance) : ExactTreeTolerance<T>();
+  return FirstEntryInterval([&](T a, T b) { return TreeSegmentRange(tree, o, d, a, b); }, tMin,
+                            tMax, tolerance, tHit);
 }
 
 }  // namespace fm

@@ -4,6 +4,7 @@
 // operation outside its domain (the square root of a possibly negative number).
 #include "box.h"
 #include "free_form.h"
+#include "quadratic.h"
 
 namespace fm {
 
@@ -92,15 +93,52 @@ template <class T> FM_CPU_GPU inline Interval<T> QuadricRange(const Quadric<T>& 
          Interval<T>::Point(c[k0]);
 }
 
-// The range of a free form over a box: max(Q_i, 0)^k is monotone in Q_i.
+// The range of a t² + b t + c over [ta, tb]: its values at the ends and at the vertex when the
+// vertex lies inside, widened by a bound on the rounding of evaluating it (Horner, three
+// operations: under 4 ulps of |a|t² + |b||t| + |c|).
 template <class T>
-FM_CPU_GPU inline Interval<T> FreeFormRange(const FreeFormView<T>& ff, const Box<T>& b) {
+FM_CPU_GPU inline Interval<T> QuadraticRange(const Quadratic<T>& q, T ta, T tb) {
+  const T va = q(ta), vb = q(tb);
+  T lo = Min(va, vb), hi = Max(va, vb);
+  if (q.a != T(0)) {
+    const T tv = -q.b / (T(2) * q.a);
+    if (tv > ta && tv < tb) {
+      const T vv = q(tv);
+      lo = Min(lo, vv);
+      hi = Max(hi, vv);
+    }
+  }
+  const T m = Max(Abs(ta), Abs(tb));
+  const T err = T(4) * Epsilon<T>() * ((Abs(q.a) * m + Abs(q.b)) * m + Abs(q.c));
+  return {Down(lo - err), Up(hi + err), !(IsFinite(lo) && IsFinite(hi))};
+}
+
+// f · max(q, 0)^k over a range of q: max(·, 0)^k is monotone.
+template <class T>
+FM_CPU_GPU inline Interval<T> PerturbationTermRange(Interval<T> q, T factor, int degree) {
+  const Interval<T> pos{Max(q.lo, T(0)), Max(q.hi, T(0)), q.maybeNaN};
+  return factor * PowInt(pos, degree);
+}
+
+// The box b − origin, rounded outward.
+template <class T> FM_CPU_GPU inline Box<T> LocalBox(const Box<T>& b, Vec3<T> origin) {
+  Box<T> r;
+  for (int k = 0; k < 3; ++k) {
+    r.lo[k] = Down(b.lo[k] - origin[k]);
+    r.hi[k] = Up(b.hi[k] - origin[k]);
+  }
+  return r;
+}
+
+// The range of a free form over a (world) box: max(Q_i, 0)^k is monotone in Q_i.
+template <class T>
+FM_CPU_GPU inline Interval<T> FreeFormRange(const FreeFormView<T>& ff, const Box<T>& world) {
+  const Box<T> b = LocalBox(world, ff.origin);
   Interval<T> r = QuadricRange(ff.base, b);
   for (int i = 0; i < ff.perturbationCount; ++i) {
     const Interval<T> q = QuadricRange(ff.perturbations[i].quadric, b);
     if (!(q.hi > T(0))) continue;  // not active anywhere in the box
-    const Interval<T> pos{Max(q.lo, T(0)), q.hi, q.maybeNaN};
-    r = r + ff.perturbations[i].factor * PowInt(pos, ff.degree);
+    r = r + PerturbationTermRange(q, ff.perturbations[i].factor, ff.degree);
   }
   return r;
 }

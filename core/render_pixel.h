@@ -21,7 +21,7 @@ template <class T>
 FM_CPU_GPU inline PixelResult<T> RenderPixel(const SceneView<T>& scene, const TraceSettings& ts,
                                              int i, int j) {
   const Ray<T> ray = CameraRay(scene.camera, i, j);
-  // Free forms first, then morphs; only a strictly nearer hit replaces the current one, so ties
+  // Free forms first, then morphs, then trees; only a strictly nearer hit replaces the current one, so ties
   // go to the earlier object.
   T nearest = Infinity<T>();
   int hitObject = -1;
@@ -41,6 +41,15 @@ FM_CPU_GPU inline PixelResult<T> RenderPixel(const SceneView<T>& scene, const Tr
       hitObject = scene.objectCount + k;
     }
   }
+  const int firstTree = scene.objectCount + scene.morphCount;
+  for (int k = 0; k < scene.treeCount; ++k) {
+    T t;
+    if (Intersect(scene.trees[k], ts, ray.origin, ray.direction, T(0), nearest, t) &&
+        (hitObject < 0 || t < nearest)) {
+      nearest = t;
+      hitObject = firstTree + k;
+    }
+  }
   PixelResult<T> out;
   if (hitObject < 0) {
     out.color = scene.background;
@@ -57,10 +66,14 @@ FM_CPU_GPU inline PixelResult<T> RenderPixel(const SceneView<T>& scene, const Tr
     const FreeFormView<T>& ff = scene.objects[hitObject];
     n = OutwardNormal(ff, p);
     material = scene.materials[ff.material];
-  } else {
+  } else if (hitObject < firstTree) {
     const MorphView<T>& m = scene.morphs[hitObject - scene.objectCount];
     n = OutwardNormal(m, p);
     material = MorphMaterial(m, scene.materials);
+  } else {
+    const TreeView<T>& tree = scene.trees[hitObject - firstTree];
+    n = OutwardNormal(tree, p);
+    material = scene.materials[tree.material];
   }
   out.color = ShadeBlinnPhong(material, scene.lights, scene.lightCount, p, n, -ray.direction);
   out.alpha = T(1);

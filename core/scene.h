@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "affine.h"
 #include "bounds.h"
 #include "scene_view.h"
 #include "tree.h"
@@ -49,6 +50,23 @@ struct SceneData {
   std::vector<TreeData> trees;       // then these
 };
 
+// Where a free form's coefficients are expressed (FreeFormView::origin): the centre of its box when
+// the box lies far from the world origin for its size, else the world origin, where the
+// coefficients stay exactly as given. The centre is rounded to T so that p − origin means the
+// same in every precision.
+template <class T> Vec3<double> LocalOrigin(const Box<double>& b) {
+  if (b.Empty() || !IsFinite(b.lo.x + b.lo.y + b.lo.z + b.hi.x + b.hi.y + b.hi.z)) return {};
+  const Vec3<double> centre = 0.5 * (b.lo + b.hi);
+  if (glm::length(centre) <= 4.0 * glm::length(b.hi - b.lo)) return {};
+  return Vec3<double>(Vec3<T>(centre));
+}
+
+// x ↦ Q(x + origin): the quadric in coordinates relative to `origin`.
+inline Quadric<double> AboutOrigin(const Quadric<double>& q, Vec3<double> origin) {
+  if (origin == Vec3<double>(0.0)) return q;
+  return Substitute(q, Affine{Mat3<double>(1.0), origin});
+}
+
 // The scene in precision T as flat arrays, and the SceneView over them. Holds the storage the
 // view points into, so it must outlive any render that uses the view.
 template <class T> class FlatScene {
@@ -56,8 +74,11 @@ template <class T> class FlatScene {
   explicit FlatScene(const SceneData& scene) {
     // All perturbations first: the views point into this vector, which must not grow after.
     auto append = [&](const FreeFormData& ff) {
+      const Vec3<double> origin = LocalOrigin<T>(ff.bounds);
       for (const Perturbation<double>& p : ff.perturbations) {
-        perturbations_.push_back(p.template Cast<T>());
+        Perturbation<double> local = p;
+        local.quadric = AboutOrigin(p.quadric, origin);
+        perturbations_.push_back(local.template Cast<T>());
         supports_.push_back(Support(p.quadric));
       }
     };
@@ -66,11 +87,18 @@ template <class T> class FlatScene {
       append(m.from);
       append(m.to);
     }
+    for (const TreeData& t : scene.trees)
+      for (const FreeFormData& leaf : t.leaves) append(leaf);
     std::size_t first = 0;
     auto view = [&](const FreeFormData& ff) {
-      const FreeFormView<T> v{ff.base.Cast<T>(), perturbations_.data() + first,
-                              int(ff.perturbations.size()), ff.degree, ff.bounds.Cast<T>(),
-                              ff.material};
+      const Vec3<double> origin = LocalOrigin<T>(ff.bounds);
+      const FreeFormView<T> v{AboutOrigin(ff.base, origin).Cast<T>(),
+                              perturbations_.data() + first,
+                              int(ff.perturbations.size()),
+                              ff.degree,
+                              ff.bounds.Cast<T>(),
+                              ff.material,
+                              Vec3<T>(origin)};
       first += ff.perturbations.size();
       return v;
     };
@@ -82,15 +110,32 @@ template <class T> class FlatScene {
                             glm::max(m.from.bounds.hi, m.to.bounds.hi)};
       morphs_.push_back({from, to, T(m.s), box.Cast<T>()});
     }
+    // Then the trees' nodes and leaves, each tree's in one run; the vectors are sized first so
+    // that the views stay valid.
+    std::size_t nodeTotal = 0, leafTotal = 0;
+    for (const TreeData& t : scene.trees) {
+      nodeTotal += t.nodes.size();
+      leafTotal += t.leaves.size();
+    }
+    treeNodes_.reserve(nodeTotal);
+    treeLeaves_.reserve(leafTotal);
+    for (const TreeData& t : scene.trees) {
+      TreeView<T> tv{treeNodes_.data() + treeNodes_.size(), int(t.nodes.size()),
+                     treeLeaves_.data() + treeLeaves_.size(), int(t.leaves.size()),
+                     t.bounds.Cast<T>(), t.material};
+      for (const TreeNode<double>& n : t.nodes) treeNodes_.push_back(n.Cast<T>());
+      for (const FreeFormData& leaf : t.leaves) treeLeaves_.push_back(view(leaf));
+      trees_.push_back(tv);
+    }
     for (const MaterialView<double>& m : scene.materials)
       materials_.push_back({Vec3<T>(m.color), T(m.ambient), T(m.diffuse), T(m.specular),
                             T(m.shininess)});
     for (const LightView<double>& l : scene.lights)
       lights_.push_back({l.kind, Vec3<T>(l.vector), Vec3<T>(l.radiance)});
-    view_ = {objects_.data(),   int(objects_.size()), morphs_.data(),
-             int(morphs_.size()), materials_.data(),    lights_.data(),
-             int(lights_.size()), scene.camera.Cast<T>(), Vec3<T>(scene.background),
-             T(scene.backgroundAlpha)};
+    view_ = {objects_.data(),       int(objects_.size()), morphs_.data(),
+             int(morphs_.size()),   trees_.data(),        int(trees_.size()),
+             materials_.data(),     lights_.data(),       int(lights_.size()),
+             scene.camera.Cast<T>(), Vec3<T>(scene.background), T(scene.backgroundAlpha)};
   }
   FlatScene(const FlatScene&) = delete;
   FlatScene& operator=(const FlatScene&) = delete;
@@ -116,6 +161,9 @@ template <class T> class FlatScene {
   std::vector<Box<T>> supports_;  // parallel to perturbations_
   std::vector<FreeFormView<T>> objects_;
   std::vector<MorphView<T>> morphs_;
+  std::vector<TreeNode<T>> treeNodes_;
+  std::vector<FreeFormView<T>> treeLeaves_;
+  std::vector<TreeView<T>> trees_;
   std::vector<MaterialView<T>> materials_;
   std::vector<LightView<T>> lights_;
   SceneView<T> view_;

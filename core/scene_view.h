@@ -4,6 +4,7 @@
 #include "free_form.h"
 #include "morph.h"
 #include "shading.h"
+#include "tree.h"
 
 namespace fm {
 
@@ -12,6 +13,8 @@ template <class T> struct SceneView {
   int objectCount;
   const MorphView<T>* morphs;
   int morphCount;
+  const TreeView<T>* trees;
+  int treeCount;
   const MaterialView<T>* materials;
   const LightView<T>* lights;
   int lightCount;

@@ -20,7 +20,7 @@ struct RenderSettings {
   int tileSize = 32;   // pixels per tile side
   int width = 0;       // 0: the scene's size
   int height = 0;
-  bool prune = true;    // per tile, drop perturbations whose support misses the tile (same bits)
+  bool prune = true;    // per image cell, evaluate only what its rays can meet (core/prune.h)
   bool depth = false;   // fill FrameBuffers::depth
   bool normal = false;  // fill FrameBuffers::normal
 };

@@ -51,16 +51,26 @@ std::vector<double> RenderDepthOnDevice(const SceneData& sceneIn, const TraceSet
   SceneView<double> view = flat.View();
   std::vector<void*> owned;
   try {
-    std::vector<FreeFormView<double>> objects(view.objects, view.objects + view.objectCount);
-    for (FreeFormView<double>& ff : objects)
+    auto uploadLeaf = [&](FreeFormView<double>& ff) {
       ff.perturbations = Upload(ff.perturbations, std::size_t(ff.perturbationCount), owned);
+    };
+    std::vector<FreeFormView<double>> objects(view.objects, view.objects + view.objectCount);
+    for (FreeFormView<double>& ff : objects) uploadLeaf(ff);
     view.objects = Upload(objects.data(), objects.size(), owned);
     std::vector<MorphView<double>> morphs(view.morphs, view.morphs + view.morphCount);
     for (MorphView<double>& m : morphs) {
-      m.from.perturbations = Upload(m.from.perturbations, std::size_t(m.from.perturbationCount), owned);
-      m.to.perturbations = Upload(m.to.perturbations, std::size_t(m.to.perturbationCount), owned);
+      uploadLeaf(m.from);
+      uploadLeaf(m.to);
     }
     view.morphs = Upload(morphs.data(), morphs.size(), owned);
+    std::vector<TreeView<double>> trees(view.trees, view.trees + view.treeCount);
+    for (TreeView<double>& t : trees) {
+      std::vector<FreeFormView<double>> leaves(t.leaves, t.leaves + t.leafCount);
+      for (FreeFormView<double>& ff : leaves) uploadLeaf(ff);
+      t.leaves = Upload(leaves.data(), leaves.size(), owned);
+      t.nodes = Upload(t.nodes, std::size_t(t.nodeCount), owned);
+    }
+    view.trees = Upload(trees.data(), trees.size(), owned);
     view.materials = Upload(view.materials, scene.materials.size(), owned);
     view.lights = Upload(view.lights, std::size_t(view.lightCount), owned);
     const std::size_t pixels = std::size_t(scene.width) * std::size_t(scene.height);

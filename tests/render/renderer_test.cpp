@@ -154,10 +154,16 @@ objects:
   RenderFrame(scene, s, control);
   EXPECT_EQ(stats.perturbationsPerPixel, 2.0);
   // At 16 pixels per unit the first support's box covers pixel columns 44.8–51.2 and rows
-  // 28.8–35.2 (the second's likewise): with the one-pixel margin each touches 2×2 tiles of
-  // 8×8, so at most 2 · 4 · 64 pixel-perturbations over 4096 pixels.
+  // 28.8–35.2 (the second's likewise): each touches two of the four 32×32 pruning cells,
+  // whatever the tile size, so at most 2 · 2 · 1024 pixel-perturbations over 4096 pixels.
   EXPECT_GT(stats.activePerturbationsPerPixel, 0.0);
-  EXPECT_LE(stats.activePerturbationsPerPixel, 2.0 * 4 * 64 / 4096);
+  EXPECT_LE(stats.activePerturbationsPerPixel, 2.0 * 2 * 1024 / 4096);
+  RenderStats tiled;
+  control.stats = &tiled;
+  s.tileSize = 5;
+  RenderFrame(scene, s, control);
+  EXPECT_EQ(tiled.activePerturbationsPerPixel, stats.activePerturbationsPerPixel);
+  control.stats = &stats;
   s.prune = false;
   RenderFrame(scene, s, control);
   EXPECT_EQ(stats.activePerturbationsPerPixel, 2.0);
