@@ -131,12 +131,12 @@ template <class T> struct RayRestriction {
 
   // Contains F'(t) for every t in [ta, tb].
   FM_CPU_GPU Interval<T> Range(T ta, T tb) const {
-    Interval<T> r = QuadraticRange(base, ta, tb);
-    for (int i = 0; i < count; ++i) {
-      const Interval<T> q = QuadraticRange(perturbation[i], ta, tb);
-      if (q.hi > T(0)) r = r + PerturbationTermRange(q, factor[i], degree);
-    }
-    return r;
+    auto term = [&](int i, Quadratic<T>& q, T& f) {
+      q = perturbation[i];
+      f = factor[i];
+      return true;
+    };
+    return FreeFormSegment(base, count, term, degree, ta, tb);
   }
 };
 

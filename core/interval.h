@@ -113,11 +113,46 @@ FM_CPU_GPU inline Interval<T> QuadraticRange(const Quadratic<T>& q, T ta, T tb) 
   return {Down(lo - err), Up(hi + err), !(IsFinite(lo) && IsFinite(hi))};
 }
 
-// f · max(q, 0)^k over a range of q: max(·, 0)^k is monotone.
-template <class T>
-FM_CPU_GPU inline Interval<T> PerturbationTermRange(Interval<T> q, T factor, int degree) {
-  const Interval<T> pos{Max(q.lo, T(0)), Max(q.hi, T(0)), q.maybeNaN};
-  return factor * PowInt(pos, degree);
+// max(q, 0)^k over a range of q, for k >= 0; k = 0 is the step 0 / 1 (the one-sided slopes of
+// max(q, 0)).
+template <class T> FM_CPU_GPU inline Interval<T> PositivePartPower(Interval<T> q, int k) {
+  if (k == 0) return {q.lo > T(0) ? T(1) : T(0), q.hi > T(0) ? T(1) : T(0), q.maybeNaN};
+  return PowInt(Interval<T>{Max(q.lo, T(0)), Max(q.hi, T(0)), q.maybeNaN}, k);
+}
+
+// The intersection of two bounds of the same quantity.
+template <class T> FM_CPU_GPU inline Interval<T> Meet(Interval<T> a, Interval<T> b) {
+  return {Max(a.lo, b.lo), Min(a.hi, b.hi), a.maybeNaN || b.maybeNaN};
+}
+
+// F(t) = B(t) + Σ f_i max(Q_i(t), 0)^k over [ta, tb], with B and the Q_i quadratics in t
+// (`term(i, q, f)` gives the i-th, false to skip it). Two bounds, intersected: the natural one,
+// each term's exact range summed, and the mean-value form F(m) + F'([ta, tb])·[ta − m, tb − m].
+// The first is tight on long segments; the second shrinks quadratically with the segment, so
+// near a simple crossing only the segments that hold it straddle zero.
+template <class T, class Term>
+FM_CPU_GPU inline Interval<T> FreeFormSegment(const Quadratic<T>& base, int count, const Term& term,
+                                              int degree, T ta, T tb) {
+  const T m = T(0.5) * (ta + tb);
+  auto slope = [&](const Quadratic<T>& q) {  // 2at + b over [ta, tb]
+    return QuadraticRange(Quadratic<T>{T(0), T(2) * q.a, q.b}, ta, tb);
+  };
+  Interval<T> natural = QuadraticRange(base, ta, tb);
+  Interval<T> atMid = QuadraticRange(base, m, m);
+  Interval<T> derivative = slope(base);
+  for (int i = 0; i < count; ++i) {
+    Quadratic<T> q;
+    T f;
+    if (!term(i, q, f)) continue;
+    const Interval<T> range = QuadraticRange(q, ta, tb);
+    if (!(range.hi > T(0))) continue;  // inactive on the whole segment
+    natural = natural + f * PositivePartPower(range, degree);
+    atMid = atMid + f * PositivePartPower(QuadraticRange(q, m, m), degree);
+    const Interval<T> powerSlope = PositivePartPower(range, degree - 1) * slope(q);
+    derivative = derivative + (f * T(degree)) * powerSlope;
+  }
+  const Interval<T> offset{Down(ta - m), Up(tb - m), false};
+  return Meet(natural, atMid + derivative * offset);
 }
 
 // The box b − origin, rounded outward.
@@ -138,7 +173,7 @@ FM_CPU_GPU inline Interval<T> FreeFormRange(const FreeFormView<T>& ff, const Box
   for (int i = 0; i < ff.perturbationCount; ++i) {
     const Interval<T> q = QuadricRange(ff.perturbations[i].quadric, b);
     if (!(q.hi > T(0))) continue;  // not active anywhere in the box
-    r = r + PerturbationTermRange(q, ff.perturbations[i].factor, ff.degree);
+    r = r + ff.perturbations[i].factor * PositivePartPower(q, ff.degree);
   }
   return r;
 }

@@ -97,18 +97,17 @@ template <class T> FM_CPU_GPU inline Interval<T> TreeRange(const TreeView<T>& tr
       [](const BlendOp<T>& op, Interval<T> x, Interval<T> y) { return BlendRange(op, x, y); });
 }
 
-// A free form's range along o + t d for t in [ta, tb]: every quadric is a quadratic in t there,
-// whose range is exact up to rounding.
+// A free form's range along o + t d for t in [ta, tb]: every quadric is a quadratic in t there.
 template <class T>
 FM_CPU_GPU inline Interval<T> FreeFormSegmentRange(const FreeFormView<T>& ff, Vec3<T> world,
                                                    Vec3<T> d, T ta, T tb) {
   const Vec3<T> o = world - ff.origin;
-  Interval<T> r = QuadraticRange(ff.base.OnRay(o, d), ta, tb);
-  for (int i = 0; i < ff.perturbationCount; ++i) {
-    const Interval<T> q = QuadraticRange(ff.perturbations[i].quadric.OnRay(o, d), ta, tb);
-    if (q.hi > T(0)) r = r + PerturbationTermRange(q, ff.perturbations[i].factor, ff.degree);
-  }
-  return r;
+  auto term = [&](int i, Quadratic<T>& q, T& f) {
+    q = ff.perturbations[i].quadric.OnRay(o, d);
+    f = ff.perturbations[i].factor;
+    return true;
+  };
+  return FreeFormSegment(ff.base.OnRay(o, d), ff.perturbationCount, term, ff.degree, ta, tb);
 }
 
 template <class T>

@@ -3,3 +3,4 @@ fm_add_test(determinism_test SOURCES determinism_test.cpp LIBS fm_anim fm_render
 fm_add_test(clips_test SOURCES clips_test.cpp LIBS fm_anim fm_render_cpu fm_io)
 fm_add_test(march_accuracy_test SOURCES march_accuracy_test.cpp LIBS fm_anim fm_render_cpu)
 fm_add_test(exact_sampling_test SOURCES exact_sampling_test.cpp LIBS fm_anim fm_render_cpu)
+fm_add_test(interval_accuracy_test SOURCES interval_accuracy_test.cpp LIBS fm_anim fm_render_cpu)
