@@ -1,5 +1,6 @@
 # fm_anim: scenes and clips (YAML -> description structs -> core SceneData), timelines and morphs.
 add_library(fm_anim STATIC
+  blend_table.cpp
   clip.cpp
   curve.cpp
   freeform_state.cpp

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/blend.h"
 #include "core/box.h"
 #include "core/error.h"
 #include "core/fm_base.h"
@@ -84,15 +85,41 @@ struct MorphDesc {
   double s = 0.0;  // in [0, 1]
 };
 
+// The kinds of node of a density-function tree (MATH.md §5), by the key that names them.
+enum class TreeKind {
+  FreeForm,      // `freeform`: a leaf written in place
+  Object,        // `object`: a leaf, the free form of another object of the scene
+  Union,         // `union`: max, folded left over two or more operands
+  Intersection,  // `intersection`: min, folded left
+  Subtraction,   // `subtraction`: the first operand minus the second
+  Morph,         // `morph`: (1 - s) from + s to
+  Transform,     // `transform` with `of`: one operand, moved
+  Blend          // `blend` with `of`: a named blend, folded left
+};
+
+// One node of a tree as the file writes it. Each field is read only by the kinds named beside it.
+struct TreeNodeDesc {
+  TreeKind kind = TreeKind::FreeForm;
+  FreeFormDesc freeform;               // FreeForm, in the frame of the transforms above it
+  std::string object;                  // Object: the name of a free-form object
+  TransformDesc transform;             // Transform: applied to its operand, inside those above it
+  double s = 0.0;                      // Morph, in [0, 1]
+  NodeOp blend = NodeOp::SmoothUnion;  // Blend: the operator
+  std::array<double, 3> params{};      // Blend: BlendOp::p, defaults filled in
+  std::vector<TreeNodeDesc> operands;  // in order; Morph: from, to; Transform: one
+  SourceLocation where;
+};
+
 struct ObjectDesc {
   std::string name;          // "object<N>" when the file gives none, N the index in `objects`
-  bool visible = true;       // hidden objects are not drawn; morphs may still blend them
+  bool visible = true;       // hidden objects are not drawn; morphs and trees may still use them
   std::string materialName;  // a key of SceneDesc::materials; empty: `material` below is used
   MaterialDesc material;     // the inline material, or the default one
   TransformDesc transform;
   std::optional<Box<double>> bounds;  // world-space box given by the file
-  FreeFormDesc freeform;              // unused when `morph` is set
+  FreeFormDesc freeform;              // unused when `morph` or `tree` is set
   std::optional<MorphDesc> morph;     // set: this object is a function morph, not a free form
+  std::optional<TreeNodeDesc> tree;   // set: this object is a tree, not a free form
   SourceLocation where;
 };
 

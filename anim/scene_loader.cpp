@@ -17,11 +17,13 @@
 #include <string_view>
 #include <vector>
 
+#include "anim/blend_table.h"
 #include "anim/scene_build.h"
 #include "anim/shape_table.h"
 #include "anim/suggest.h"
 #include "core/bounds.h"
 #include "core/free_form.h"
+#include "core/tree.h"
 
 namespace fm {
 namespace {
@@ -157,6 +159,8 @@ class MapReader {
   // `context` ("for a sphere") is added to the message of a key that `elsewhere` lists: one that
   // is valid somewhere, only not here.
   void CheckKeys(const Names& allowed, std::string_view context = {}, const Names& elsewhere = {});
+  // Whether CheckKeys suggested `key` for a misspelt one.
+  bool Suggested(std::string_view key) const { return suggested_.contains(key); }
 
   std::string Path(std::string_view key) const {
     return self_.path.empty() ? std::string(key) : self_.path + "." + std::string(key);
@@ -236,7 +240,15 @@ class Loader {
   void Bounds(const Field& f, std::optional<Box<double>>& out);
   bool Bool(const Field& f, bool& out);
   void Morph(const Field& f, std::size_t index, MorphDesc& out);
+  void Tree(const Field& f, std::size_t index, TreeNodeDesc& out);
+  void TreeNode(const Field& f, std::size_t index, int depth, TreeNodeDesc& out);
+  void TreeOperands(const Field& f, std::size_t index, int depth, std::string_view what,
+                    bool exactlyTwo, std::vector<TreeNodeDesc>& out);
   void CrossCheck();
+  bool LeavesReady(const TreeNodeDesc& n) const;
+  void TreeChecks();
+  void ObjectProblemAtKey(const TrackKey& key, const std::string& path, const std::string& when,
+                          const std::string& who, bool tree, ObjectProblem problem);
 
   // The timeline (docs/CLIP_FORMAT.md).
   void Timeline(const Field& f);
@@ -257,7 +269,7 @@ class Loader {
   void HandleChecks(const std::vector<std::optional<HandleSeen>>& in,
                     const std::vector<std::optional<HandleSeen>>& out, const Track& track);
   bool ObjectHadErrors(std::string_view target) const;
-  void StateChecks(const Field& f, const ObjectDesc& object, const FreeFormDesc& state);
+  void StateChecks(const Field& f, const TargetSlot& slot, const FreeFormDesc& state);
   void KeyFrameChecks();
 
   std::string file_;
@@ -276,6 +288,9 @@ class Loader {
     std::size_t object;
   };
   std::vector<MorphUse> morphUses_;
+  std::vector<MorphUse> leafUses_;      // the `object` leaves of trees, with the tree's index
+  std::vector<std::size_t> treesRead_;  // trees whose transform, bounds and nodes read cleanly
+  bool treeTooDeep_ = false;            // the tree being read has been reported too deep
 
   ClipDesc clip_;
   bool rateGood_ = true;  // false: fps was wrong, so seconds cannot become frames
@@ -504,6 +519,7 @@ void Loader::Root(const Field& root) {
   if (const Field* f = m.Get("materials")) Materials(*f);
   if (const Field* f = m.Require("objects")) Objects(*f);
   CrossCheck();
+  TreeChecks();
   if (const Field* f = m.Get("timeline")) Timeline(*f);
   if (diagnostics_.empty()) KeyFrameChecks();
 }
@@ -692,13 +708,19 @@ void Loader::Object(const Field& f, std::size_t index, ObjectDesc& out) {
   if (!IsMap(f, "an object map")) return;
   MapReader m(*this, f);
   const Field* morph = m.Get("morph");
+  const Field* tree = m.Get("tree");
   const Names freeFormKeys = {"material", "translate", "rotate", "scale", "bounds", "freeform"};
   if (const Field* ff = m.Get("freeform"); morph && ff)
     Error(*ff, "give either 'freeform' or 'morph', not both");
+  if (morph && tree)
+    Error(*tree, "give either 'morph' or 'tree', not both");
+  else if (const Field* ff = m.Get("freeform"); ff && tree)
+    Error(*tree, "give either 'freeform' or 'tree', not both");
   if (morph)
-    m.CheckKeys({"name", "visible", "morph", "freeform"}, "for a morph object", freeFormKeys);
+    m.CheckKeys({"name", "visible", "morph", "freeform", "tree"}, "for a morph object",
+                freeFormKeys);
   else
-    m.CheckKeys(Concat({"name", "visible", "morph"}, freeFormKeys));
+    m.CheckKeys(Concat({"name", "visible", "morph", "tree"}, freeFormKeys));
   if (const Field* v = m.Get("visible")) Bool(*v, out.visible);
   if (const Field* v = m.Get("name")) {
     std::string name;
@@ -728,6 +750,14 @@ void Loader::Object(const Field& f, std::size_t index, ObjectDesc& out) {
   const std::size_t before = diagnostics_.size();
   Transform(m, out.transform);
   if (const Field* v = m.Get("bounds")) Bounds(*v, out.bounds);
+  if (tree) {
+    // Its geometry is checked once every object is read (TreeChecks): a leaf may name an object
+    // further down the list.
+    out.tree.emplace();
+    Tree(*tree, index, *out.tree);
+    if (diagnostics_.size() == before) treesRead_.push_back(index);
+    return;
+  }
   if (const Field* v = m.Require("freeform")) FreeForm(*v, out.freeform);
   if (diagnostics_.size() != before) return;
 
@@ -967,7 +997,7 @@ void Loader::CrossCheck() {
   }
   Names freeForms;
   for (const ObjectDesc& o : desc_.objects)
-    if (!o.morph) freeForms.push_back(o.name);
+    if (!o.morph && !o.tree) freeForms.push_back(o.name);
   for (const MorphUse& use : morphUses_) {
     const auto it = std::find_if(desc_.objects.begin(), desc_.objects.end(),
                                  [&](const ObjectDesc& o) { return o.name == use.name; });
@@ -979,6 +1009,26 @@ void Loader::CrossCheck() {
             "'" + use.name + "' is " +
                 (std::size_t(it - desc_.objects.begin()) == use.object ? "this morph" : "a morph") +
                 "; a morph blends two free forms");
+    else if (it->tree)
+      Error(use.field, "'" + use.name + "' is a tree; a morph blends two free forms");
+  }
+  for (const MorphUse& use : leafUses_) {
+    const auto it = std::find_if(desc_.objects.begin(), desc_.objects.end(),
+                                 [&](const ObjectDesc& o) { return o.name == use.name; });
+    const std::string leaf = "; an object leaf names a free-form object";
+    if (it == desc_.objects.end())
+      Error(use.field,
+            "there is no object named '" + use.name + "'" + DidYouMean(use.name, freeForms));
+    else if (it->morph)
+      Error(use.field, "'" + use.name + "' is a morph" + leaf);
+    else if (it->tree)
+      Error(use.field,
+            "'" + use.name + "' is " +
+                (std::size_t(it - desc_.objects.begin()) == use.object ? "this tree" : "a tree") +
+                leaf);
+    else
+      continue;
+    objectErrors_[use.object] = true;
   }
 }
 
@@ -1004,6 +1054,197 @@ void Loader::Morph(const Field& f, std::size_t index, MorphDesc& out) {
   if (const Field* v = m.Get("s"))
     Number(
         *v, out.s, [](double x) { return x >= 0.0 && x <= 1.0; }, "s must be in [0, 1]");
+}
+
+// ---- Trees
+
+const Names kTreeKinds = {"freeform",    "object", "union",     "intersection",
+                          "subtraction", "morph",  "transform", "blend"};
+
+// A tree of L leaves has at most 2L - 1 nodes (every operator takes two operands), so the leaf
+// limit keeps the node limit too.
+static_assert(2 * kMaxTreeLeaves - 1 <= kMaxTreeNodes);
+
+bool UsesObject(const TreeNodeDesc& n, const std::string& name) {
+  if (n.kind == TreeKind::Object) return n.object == name;
+  return std::any_of(n.operands.begin(), n.operands.end(),
+                     [&](const TreeNodeDesc& o) { return UsesObject(o, name); });
+}
+
+void Loader::Tree(const Field& f, std::size_t index, TreeNodeDesc& out) {
+  treeTooDeep_ = false;
+  TreeNode(f, index, 0, out);
+  if (treeTooDeep_) return;
+  if (const TreeSize size = SizeOfTree(out); size.leaves > kMaxTreeLeaves)
+    Error(f, "the tree has " + std::to_string(size.leaves) + " leaves, more than the limit of " +
+                 std::to_string(kMaxTreeLeaves));
+}
+
+void Loader::TreeNode(const Field& f, std::size_t index, int depth, TreeNodeDesc& out) {
+  out.where = f.where;
+  if (depth > kMaxTreeStack - 1) {
+    // Reported once, at the first node too deep; nothing below it is read.
+    if (!treeTooDeep_)
+      Error(f, "the tree is nested more than " + std::to_string(kMaxTreeStack - 1) +
+                   " levels deep (its evaluation keeps at most " + std::to_string(kMaxTreeStack) +
+                   " operands pending)");
+    treeTooDeep_ = true;
+    return;
+  }
+  if (!IsMap(f, "a tree node map (" + JoinNames(kTreeKinds) + ")")) return;
+  MapReader m(*this, f);
+  const Names anyNode =
+      Concat(Concat(kTreeKinds, {"of", "translate", "rotate", "scale"}), AllBlendParams());
+  std::vector<const MapReader::Entry*> kinds;
+  for (const MapReader::Entry& e : m.Entries())
+    if (std::find(kTreeKinds.begin(), kTreeKinds.end(), e.key) != kTreeKinds.end())
+      kinds.push_back(&e);
+  if (kinds.empty()) {
+    m.CheckKeys(anyNode);
+    // A misspelt kind has been reported as an unknown key with the kind it meant.
+    for (std::string_view kind : kTreeKinds)
+      if (m.Suggested(kind)) return;
+    Error(f, "a tree node needs its kind: one of " + JoinNames(kTreeKinds));
+    return;
+  }
+  if (kinds.size() > 1) {
+    for (std::size_t i = 1; i < kinds.size(); ++i)
+      Error(kinds[i]->keyWhere, kinds[i]->value.path,
+            "give either '" + kinds[0]->key + "' or '" + kinds[i]->key +
+                "', not both: a tree node has one kind");
+    m.CheckKeys(anyNode);
+    return;
+  }
+  const std::string& kind = kinds[0]->key;
+  const Field& v = kinds[0]->value;
+  if (kind == "freeform") {
+    out.kind = TreeKind::FreeForm;
+    m.CheckKeys({"freeform"}, "for a freeform leaf", anyNode);
+    FreeForm(v, out.freeform);
+  } else if (kind == "object") {
+    out.kind = TreeKind::Object;
+    m.CheckKeys({"object"}, "for an object leaf", anyNode);
+    if (Text(v, out.object, "an object name")) leafUses_.push_back({out.object, v, index});
+  } else if (kind == "union" || kind == "intersection" || kind == "subtraction") {
+    out.kind = kind == "union"          ? TreeKind::Union
+               : kind == "intersection" ? TreeKind::Intersection
+                                        : TreeKind::Subtraction;
+    const std::string what = kind == "intersection" ? "an intersection" : "a " + kind;
+    m.CheckKeys({kind}, "for " + what + " node", anyNode);
+    TreeOperands(v, index, depth, what, kind == "subtraction", out.operands);
+  } else if (kind == "morph") {
+    out.kind = TreeKind::Morph;
+    m.CheckKeys({"morph"}, "for a morph node", anyNode);
+    if (!IsMap(v, "a morph map with from, to and s")) return;
+    MapReader mm(*this, v);
+    mm.CheckKeys({"from", "to", "s"});
+    out.operands.resize(2);
+    if (const Field* from = mm.Require("from")) TreeNode(*from, index, depth + 1, out.operands[0]);
+    if (const Field* to = mm.Require("to")) TreeNode(*to, index, depth + 1, out.operands[1]);
+    if (const Field* sv = mm.Get("s"))
+      Number(
+          *sv, out.s, [](double x) { return x >= 0.0 && x <= 1.0; }, "s must be in [0, 1]");
+  } else if (kind == "transform") {
+    out.kind = TreeKind::Transform;
+    m.CheckKeys({"transform", "of"}, "for a transform node", anyNode);
+    if (IsMap(v, "a transform map with translate, rotate and scale")) {
+      MapReader tm(*this, v);
+      tm.CheckKeys({"translate", "rotate", "scale"});
+      Transform(tm, out.transform);
+    }
+    out.operands.resize(1);
+    if (const Field* of = m.Require("of", " (the node it moves)"))
+      TreeNode(*of, index, depth + 1, out.operands[0]);
+  } else {
+    out.kind = TreeKind::Blend;
+    std::string name;
+    const BlendInfo* info = nullptr;
+    if (Text(v, name, "a blend name")) {
+      info = BlendInfoNamed(name);
+      if (!info) {
+        const Names names = BlendNames();
+        const std::string near = DidYouMean(name, names);
+        Error(v, "unknown blend '" + Excerpt(name) + "'" +
+                     (near.empty() ? " (expected " + JoinNames(names) + ")" : near));
+      }
+    }
+    if (info) {
+      out.blend = info->op;
+      Names keys = {"blend", "of"};
+      for (const BlendParamInfo& p : info->params) keys.push_back(p.name);
+      m.CheckKeys(keys, "for " + std::string(info->withArticle), anyNode);
+      for (std::size_t i = 0; i < info->params.size(); ++i) {
+        const BlendParamInfo& p = info->params[i];
+        out.params[i] = p.byDefault;
+        if (const Field* pv = p.required ? m.Require(p.name) : m.Get(p.name))
+          Number(*pv, out.params[i], p.ok, p.rule);
+      }
+    } else {
+      m.CheckKeys(Concat({"blend", "of"}, AllBlendParams()));
+    }
+    if (const Field* of = m.Require("of", " (the list of operands)"))
+      TreeOperands(*of, index, depth, "a blend", false, out.operands);
+  }
+}
+
+void Loader::TreeOperands(const Field& f, std::size_t index, int depth, std::string_view what,
+                          bool exactlyTwo, std::vector<TreeNodeDesc>& out) {
+  if (!IsList(f, "a list of tree nodes")) return;
+  const std::size_t n = f.node.size();
+  if (exactlyTwo && n != 2)
+    Error(f, std::string(what) + " takes exactly 2 operands (the first minus the second), got " +
+                 std::to_string(n));
+  else if (!exactlyTwo && n < 2)
+    Error(f, std::string(what) + " needs at least 2 operands, got " + std::to_string(n));
+  out.resize(n);
+  for (std::size_t i = 0; i < n; ++i) TreeNode(Element(f, i, f.node[i]), index, depth + 1, out[i]);
+}
+
+// Every object leaf below `n` names a free-form object that was read without problems.
+bool Loader::LeavesReady(const TreeNodeDesc& n) const {
+  if (n.kind == TreeKind::Object) {
+    for (std::size_t i = 0; i < desc_.objects.size(); ++i)
+      if (desc_.objects[i].name == n.object)
+        return !desc_.objects[i].morph && !desc_.objects[i].tree && !objectErrors_[i];
+    return false;
+  }
+  for (const TreeNodeDesc& o : n.operands)
+    if (!LeavesReady(o)) return false;
+  return true;
+}
+
+// The geometric checks of each tree read without problems, as Object makes for a free form.
+void Loader::TreeChecks() {
+  for (const std::size_t i : treesRead_) {
+    const ObjectDesc& o = desc_.objects[i];
+    if (!LeavesReady(*o.tree)) continue;
+    const std::string path = "objects[" + std::to_string(i) + "]";
+    const WorldTree w = TreeInWorld(desc_, o);
+    switch (w.problem) {
+      case ObjectProblem::None:
+        continue;
+      case ObjectProblem::NotFinite:
+        Error(o.where, path,
+              "its world-space coefficients overflow: translate, rotate or scale is too extreme");
+        break;
+      case ObjectProblem::Unbounded:
+        Error(o.where, path + ".bounds",
+              "object is unbounded: give bounds (no box follows from its tree's quadrics and "
+              "operators)");
+        break;
+      case ObjectProblem::Empty:
+        Error(o.where, path + ".tree",
+              "the solid is empty: its tree is >= 0 nowhere (a solid is where the function is "
+              ">= 0)");
+        break;
+      case ObjectProblem::OutOfBounds:
+        Error(desc_.LocationOf(path + ".bounds"), path + ".bounds",
+              "bounds do not overlap the solid, which lies in min " +
+                  FormatVecApprox(w.automatic->lo) + ", max " + FormatVecApprox(w.automatic->hi));
+        break;
+    }
+    objectErrors_[i] = true;
+  }
 }
 
 // ---- The timeline
@@ -1198,7 +1439,36 @@ bool Loader::ObjectHadErrors(std::string_view target) const {
   return false;
 }
 
-void Loader::StateChecks(const Field& f, const ObjectDesc& object, const FreeFormDesc& state) {
+void Loader::StateChecks(const Field& f, const TargetSlot& slot, const FreeFormDesc& state) {
+  const ObjectDesc& object = *slot.object;
+  if (object.tree) {
+    // The state stands in for its leaf while the tree is checked, then the leaf is put back.
+    const std::size_t index = std::size_t(slot.object - desc_.objects.data());
+    if (objectErrors_[index] || !LeavesReady(*object.tree)) return;
+    FreeFormDesc kept = state;
+    std::swap(*slot.freeform, kept);
+    const ObjectProblem problem = TreeInWorld(desc_, object).problem;
+    std::swap(*slot.freeform, kept);
+    switch (problem) {
+      case ObjectProblem::None:
+        break;
+      case ObjectProblem::NotFinite:
+        Error(f, "in this state the tree's world-space coefficients overflow");
+        break;
+      case ObjectProblem::Unbounded:
+        Error(f,
+              "in this state the tree is unbounded: give the object bounds (no box follows "
+              "from its tree's quadrics and operators)");
+        break;
+      case ObjectProblem::Empty:
+        Error(f, "in this state the tree's solid is empty: it is >= 0 nowhere");
+        break;
+      case ObjectProblem::OutOfBounds:
+        Error(f, "in this state the object's bounds do not overlap the tree's solid");
+        break;
+    }
+    return;
+  }
   ObjectDesc o = object;
   o.freeform = state;
   const WorldFreeForm w = ObjectInWorld(o);
@@ -1220,6 +1490,34 @@ void Loader::StateChecks(const Field& f, const ObjectDesc& object, const FreeFor
       break;
     case ObjectProblem::OutOfBounds:
       Error(f, "in this state the object's bounds do not overlap the solid");
+      break;
+  }
+}
+
+void Loader::ObjectProblemAtKey(const TrackKey& key, const std::string& path,
+                                const std::string& when, const std::string& who, bool tree,
+                                ObjectProblem problem) {
+  switch (problem) {
+    case ObjectProblem::None:
+      break;
+    case ObjectProblem::NotFinite:
+      Error(key.where, path, when + who + "has world-space coefficients that overflow");
+      break;
+    case ObjectProblem::Unbounded:
+      Error(key.where, path,
+            when + who + "is unbounded: give it bounds " +
+                (tree ? "(no box follows from its tree's quadrics and operators)"
+                      : "(its base, or a perturbation with factor > 0, is not an ellipsoid, so "
+                        "no box follows from the quadrics)"));
+      break;
+    case ObjectProblem::Empty:
+      Error(key.where, path,
+            when + "the solid of " + who + "is empty: " +
+                (tree ? "its tree is >= 0 nowhere"
+                      : "the base is negative everywhere and no perturbation adds material"));
+      break;
+    case ObjectProblem::OutOfBounds:
+      Error(key.where, path, when + "the bounds of " + who + "do not overlap its solid");
       break;
   }
 }
@@ -1256,27 +1554,16 @@ void Loader::KeyFrameChecks() {
       }
       const ObjectDesc& o = at.objects[*built.object];
       const std::string who = "'" + o.name + "' ";
-      switch (ObjectInWorld(o).problem) {
-        case ObjectProblem::None:
-          break;
-        case ObjectProblem::NotFinite:
-          Error(key.where, path, when + who + "has world-space coefficients that overflow");
-          break;
-        case ObjectProblem::Unbounded:
-          Error(key.where, path,
-                when + who +
-                    "is unbounded: give it bounds (its base, or a perturbation with factor > 0, "
-                    "is not an ellipsoid, so no box follows from the quadrics)");
-          break;
-        case ObjectProblem::Empty:
-          Error(key.where, path,
-                when + "the solid of " + who +
-                    "is empty: the base is negative everywhere and no perturbation adds material");
-          break;
-        case ObjectProblem::OutOfBounds:
-          Error(key.where, path, when + "the bounds of " + who + "do not overlap its solid");
-          break;
+      if (o.tree) {
+        ObjectProblemAtKey(key, path, when, who, true, TreeInWorld(at, o).problem);
+        continue;
       }
+      ObjectProblemAtKey(key, path, when, who, false, ObjectInWorld(o).problem);
+      // A tree that uses the object as a leaf moves with it.
+      for (const ObjectDesc& t : at.objects)
+        if (t.tree && UsesObject(*t.tree, o.name))
+          ObjectProblemAtKey(key, path, when, "'" + t.name + "' (a tree using '" + o.name + "') ",
+                             true, TreeInWorld(at, t).problem);
     }
   }
 }
@@ -1336,7 +1623,7 @@ bool Loader::KeyValue(const Field& f, const TargetSlot& slot, const std::string&
       FreeFormDesc ff;
       FreeForm(f, ff);
       if (diagnostics_.size() != before) return false;
-      StateChecks(f, *slot.object, ff);
+      StateChecks(f, slot, ff);
       state = std::move(ff);  // matched against the first state even when it failed the checks
       return diagnostics_.size() == before;
     }

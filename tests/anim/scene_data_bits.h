@@ -79,6 +79,28 @@ inline void ExpectSameBits(const SceneData& a, const SceneData& b) {
     ExpectSameBits(a.morphs[i].to, b.morphs[i].to, m + ".to");
     ExpectSameBits(a.morphs[i].s, b.morphs[i].s, m + ".s");
   }
+  ASSERT_EQ(a.trees.size(), b.trees.size());
+  for (std::size_t i = 0; i < a.trees.size(); ++i) {
+    const std::string t = "trees[" + std::to_string(i) + "]";
+    EXPECT_EQ(a.trees[i].name, b.trees[i].name);
+    EXPECT_EQ(a.trees[i].material, b.trees[i].material) << t;
+    ASSERT_EQ(a.trees[i].nodes.size(), b.trees[i].nodes.size()) << t;
+    for (std::size_t n = 0; n < a.trees[i].nodes.size(); ++n) {
+      const TreeNode<double>& x = a.trees[i].nodes[n];
+      const TreeNode<double>& y = b.trees[i].nodes[n];
+      const std::string node = t + ".nodes[" + std::to_string(n) + "]";
+      EXPECT_EQ(x.op.op, y.op.op) << node;
+      EXPECT_EQ(x.leaf, y.leaf) << node;
+      for (int k = 0; k < 3; ++k)
+        ExpectSameBits(x.op.p[k], y.op.p[k], node + ".p[" + std::to_string(k) + "]");
+    }
+    ASSERT_EQ(a.trees[i].leaves.size(), b.trees[i].leaves.size()) << t;
+    for (std::size_t l = 0; l < a.trees[i].leaves.size(); ++l)
+      ExpectSameBits(a.trees[i].leaves[l], b.trees[i].leaves[l],
+                     t + ".leaves[" + std::to_string(l) + "]");
+    ExpectSameBits(a.trees[i].bounds.lo, b.trees[i].bounds.lo, t + ".bounds.lo");
+    ExpectSameBits(a.trees[i].bounds.hi, b.trees[i].bounds.hi, t + ".bounds.hi");
+  }
 }
 
 }  // namespace fm::test

@@ -93,7 +93,16 @@ TEST(SceneLoader, CorpusCoversEveryKindOfProblem) {
                                      "format_missing",
                                      "format_wrong",
                                      "material_undefined",
-                                     "syntax_error"});
+                                     "syntax_error",
+                                     "tree_kind",
+                                     "tree_keys",
+                                     "tree_operands",
+                                     "tree_blend_parameters",
+                                     "tree_object_leaves",
+                                     "tree_too_deep",
+                                     "tree_too_many_leaves",
+                                     "tree_bounds",
+                                     "tree_leaves"});
 }
 
 TEST(SceneLoader, SeveralErrorsAreAllReported) {
