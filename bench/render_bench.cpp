@@ -1,4 +1,5 @@
-// Renders scenes with every method and precision and prints time per frame and throughput.
+// Renders scenes with every method (exact; march and interval at their default settings) and
+// precision, and prints time per frame and throughput.
 // Usage: render_bench [--size WxH] [--repeat N] [--threads N] [--steps N] [--no-prune] SCENE...
 // Each configuration is rendered once to warm up, then N times; the median is reported.
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "anim/scene_loader.h"
 #include "core/error.h"
 #include "render_cpu/renderer.h"
+#include "tools/freemorph/setting_names.h"
 
 namespace {
 
@@ -92,7 +94,7 @@ int main(int argc, char** argv) {
     }
     const char* name = std::strrchr(path.c_str(), '/');
     name = name ? name + 1 : path.c_str();
-    for (fm::Method method : {fm::Method::Exact, fm::Method::March}) {
+    for (fm::Method method : {fm::Method::Exact, fm::Method::March, fm::Method::Interval}) {
       for (fm::Precision precision : {fm::Precision::Double, fm::Precision::Float}) {
         fm::RenderSettings s;
         s.trace.method = method;
@@ -106,8 +108,7 @@ int main(int argc, char** argv) {
         fm::RenderStats stats;
         const double ms = MedianMs(scene, s, opt.repeat, hits, stats);
         std::printf("| %s | %s | %s | %.1f | %.2f | %zu | %.2f of %.0f |\n", name,
-                    method == fm::Method::Exact ? "exact" : "march",
-                    precision == fm::Precision::Double ? "double" : "float", ms,
+                    fm::cli::MethodName(method), fm::cli::PrecisionName(precision), ms,
                     double(opt.width) * opt.height / (ms * 1e3), hits,
                     stats.activePerturbationsPerPixel, stats.perturbationsPerPixel);
         std::fflush(stdout);

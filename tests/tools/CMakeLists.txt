@@ -18,3 +18,10 @@ endforeach()
 fm_add_test(golden_framemd5_test SOURCES golden_framemd5_test.cpp)
 target_compile_definitions(golden_framemd5_test PRIVATE FM_FREEMORPH_EXE="$<TARGET_FILE:freemorph>")
 add_dependencies(golden_framemd5_test freemorph)
+
+# freemorph tradeoff's metrics, front, tables and plot; the --quality and --tolerance parsing.
+fm_add_test(tradeoff_test SOURCES tradeoff_test.cpp LIBS fm_cli)
+fm_add_test(quality_test SOURCES quality_test.cpp LIBS fm_cli)
+fm_add_test(cli_tradeoff_test SOURCES cli_tradeoff_test.cpp LIBS fm_cli OpenImageIO::OpenImageIO)
+target_compile_definitions(cli_tradeoff_test PRIVATE FM_FREEMORPH_EXE="$<TARGET_FILE:freemorph>")
+add_dependencies(cli_tradeoff_test freemorph)

@@ -1,5 +1,6 @@
 #pragma once
-// A built-in 5x7 pixel font of the digits and '-', enough to label frames without a font file.
+// A built-in 5x7 pixel font of the digits, capital letters and a little punctuation, enough to
+// label frames and plots without a font file.
 #include <array>
 #include <cstdint>
 #include <string>

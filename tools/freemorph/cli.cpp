@@ -11,6 +11,8 @@
 
 #include "anim/scene_desc.h"
 #include "core/error.h"
+#include "tools/freemorph/quality.h"
+#include "tools/freemorph/setting_names.h"
 #include "tools/io/frame_pattern.h"
 #include "tools/io/image_writer.h"
 
@@ -42,6 +44,7 @@ std::string OverviewHelp() {
              "  freemorph sheet CLIP [-o SHEET]        a contact sheet of labelled thumbnails\n"
              "  freemorph validate CLIP                check CLIP and report every problem\n"
              "  freemorph info CLIP                    describe the objects, image and camera\n"
+             "  freemorph tradeoff SCENE               time and measure every method's accuracy\n"
              "  freemorph help [COMMAND]               this text, or the reference of COMMAND\n"
              "  freemorph --version                    versions of freemorph and its libraries\n"
              "\n"
@@ -51,9 +54,22 @@ std::string OverviewHelp() {
          kExitStatus;
 }
 
-std::string RenderSettingsHelp() {
+// The shortest text that reads back as `x`: 1e-05, 0.001.
+std::string Shortest(double x) {
+  char buf[32];
+  const auto result = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, result.ptr);
+}
+
+// --method, --steps, --bisections, --tolerance, --precision and --quality.
+std::string TraceSettingsHelp() {
   const RenderSettings defaults;
-  return "      --method M      exact (root isolation, the default) or march\n"
+  std::string presets;
+  for (const QualityPreset& p : kQualityPresets) {
+    presets += presets.empty() ? "" : ", ";
+    presets += p.name;
+  }
+  return "      --method M      exact (root isolation, the default), march or interval\n"
          "      --steps N       march: samples per ray, at least 1 (default " +
          std::to_string(defaults.trace.march.steps) +
          ")\n"
@@ -61,13 +77,28 @@ std::string RenderSettingsHelp() {
          "                      (default " +
          std::to_string(defaults.trace.march.bisections) +
          ")\n"
+         "      --tolerance X   interval: stop bisecting at segments X times the ray's span,\n"
+         "                      0 < X < 1 (default " +
+         Shortest(defaults.trace.interval.tolerance) +
+         ")\n"
          "      --precision P   double (the default) or float\n"
-         "      --threads N     worker threads, 0 for one per hardware thread (default " +
+         "      --quality Q     " +
+         presets +
+         ": a preset of method, precision and their\n"
+         "                      settings; the flags above, given anywhere, override its fields\n";
+}
+
+// --threads and --tile.
+std::string ParallelSettingsHelp() {
+  const RenderSettings defaults;
+  return "      --threads N     worker threads, 0 for one per hardware thread (default " +
          std::to_string(defaults.threads) +
          ")\n"
          "      --tile N        tile side in pixels, at least 1 (default " +
          std::to_string(defaults.tileSize) + ")\n";
 }
+
+std::string RenderSettingsHelp() { return TraceSettingsHelp() + ParallelSettingsHelp(); }
 
 std::string SizeHelp(const std::string& what) {
   return "      --size WxH      " + what + ": sides 1 to " + std::to_string(kMaxImageSide) +
@@ -218,6 +249,29 @@ std::string InfoHelp() {
              "(10 per quadric, so 10 x (1 + perturbations)) and world bounds; then the size of\n"
              "the description, as the scene file and as coefficients stored as doubles.\n"
              "\n") +
+         kExitStatus;
+}
+
+std::string TradeoffHelp() {
+  return std::string(
+             "usage: freemorph tradeoff SCENE [options]\n"
+             "\n"
+             "Renders one frame of SCENE (a scene or clip) with every method and setting:\n"
+             "march at several step and bisection counts, interval at several tolerances,\n"
+             "exact, each in float and double. Times each (ms per frame, the median of\n"
+             "--repeat renders after an untimed one) and compares its depth and normals with a\n"
+             "reference: double exact, or double interval at tolerance 1e-8 for a scene with\n"
+             "trees. Writes tradeoff.csv, tradeoff.md (a table, the Pareto front marked) and\n"
+             "tradeoff.png (error against time) into --out.\n"
+             "\n"
+             "options:\n"
+             "      --frame N       the clip frame to render (default: the first)\n"
+             "      --out DIR       the folder for the three files (default: the current one)\n"
+             "      --repeat N      timed renders per setting, 1 to 1000 (default 3)\n") +
+         SizeHelp("image size instead of the scene's") + ParallelSettingsHelp() +
+         "  -q, --quiet         print no progress and no \"wrote\" lines\n"
+         "  -h, --help          this text\n"
+         "\n" +
          kExitStatus;
 }
 
@@ -385,44 +439,86 @@ bool WantsHelp(const std::vector<std::string>& args, std::size_t first) {
   return false;
 }
 
-// The value of `flag` as one of two names: `first` or `second`, mapped to their values.
-template <class E>
-E ParseChoice(const std::string& flag, ArgReader& reader, const char* first, E firstValue,
-              const char* second, E secondValue) {
+// The entry of `choices` (a range of items with a `name`) whose name is the value of `flag`.
+template <class Choices>
+const auto& ParseChoice(const std::string& flag, ArgReader& reader, const Choices& choices) {
   const std::string v = reader.Value(flag);
-  if (v == first) return firstValue;
-  if (v == second) return secondValue;
-  throw UsageError(flag + ": '" + v + "' is not " + first + " or " + second);
+  for (const auto& c : choices)
+    if (v == c.name) return c;
+  std::string names;
+  const std::size_t count = std::size(choices);
+  for (std::size_t i = 0; i < count; ++i) {
+    names += i == 0 ? "" : i + 1 == count ? " or " : ", ";
+    names += std::data(choices)[i].name;
+  }
+  throw UsageError(flag + ": '" + v + "' is not " + names);
 }
 
-// The flags every rendering command shares. False for a flag that is not one of them.
-bool ParseRenderSetting(const std::string& flag, ArgReader& reader, RenderSettings& s) {
-  if (flag == "--method") {
-    s.trace.method = ParseChoice(flag, reader, "exact", Method::Exact, "march", Method::March);
-  } else if (flag == "--steps") {
-    s.trace.march.steps = ParseInt(flag, reader.Value(flag), 1, std::numeric_limits<int>::max());
-  } else if (flag == "--bisections") {
-    s.trace.march.bisections =
-        ParseInt(flag, reader.Value(flag), 0, std::numeric_limits<int>::max());
-  } else if (flag == "--precision") {
-    s.precision =
-        ParseChoice(flag, reader, "float", Precision::Float, "double", Precision::Double);
-  } else if (flag == "--threads") {
-    s.threads = ParseInt(flag, reader.Value(flag), 0, 4096);
-  } else if (flag == "--tile") {
-    s.tileSize = ParseInt(flag, reader.Value(flag), 1, kMaxImageSide);
-  } else if (flag == "--size") {
-    ParseSize(reader.Value(flag), s.width, s.height);
-  } else {
-    return false;
-  }
-  return true;
+// A number strictly between 0 and 1, as --tolerance takes.
+double ParseFraction(const std::string& flag, const std::string& text) {
+  double value = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end || !(value > 0.0 && value < 1.0))
+    throw UsageError(flag + ": '" + text + "' is not a number greater than 0 and less than 1");
+  return value;
 }
+
+// The flags every rendering command shares, as they come; then Finish() lets --quality fill in
+// what no other flag set, wherever it stood on the line.
+class RenderFlags {
+ public:
+  explicit RenderFlags(RenderSettings& settings) : s_(settings) {}
+
+  // False for a flag that is not one of them.
+  bool Parse(const std::string& flag, ArgReader& reader) {
+    if (flag == "--method") {
+      s_.trace.method = ParseChoice(flag, reader, kMethodNames).value;
+      given_.method = true;
+    } else if (flag == "--steps") {
+      s_.trace.march.steps = ParseInt(flag, reader.Value(flag), 1, std::numeric_limits<int>::max());
+      given_.steps = true;
+    } else if (flag == "--bisections") {
+      s_.trace.march.bisections =
+          ParseInt(flag, reader.Value(flag), 0, std::numeric_limits<int>::max());
+      given_.bisections = true;
+    } else if (flag == "--tolerance") {
+      s_.trace.interval.tolerance = ParseFraction(flag, reader.Value(flag));
+      given_.tolerance = true;
+    } else if (flag == "--precision") {
+      s_.precision = ParseChoice(flag, reader, kPrecisionNames).value;
+      given_.precision = true;
+    } else if (flag == "--quality") {
+      quality_ = &ParseChoice(flag, reader, kQualityPresets);
+    } else if (flag == "--threads") {
+      s_.threads = ParseInt(flag, reader.Value(flag), 0, 4096);
+    } else if (flag == "--tile") {
+      s_.tileSize = ParseInt(flag, reader.Value(flag), 1, kMaxImageSide);
+    } else if (flag == "--size") {
+      ParseSize(reader.Value(flag), s_.width, s_.height);
+    } else {
+      return false;
+    }
+    return true;
+  }
+
+  void Finish() {
+    if (quality_) ApplyQualityPreset(*quality_, given_, s_);
+  }
+
+ private:
+  RenderSettings& s_;
+  ExplicitSettings given_;
+  const QualityPreset* quality_ = nullptr;
+};
+
+constexpr std::array<Named<VideoCodec>, 2> kCodecNames = {
+    {{"h264", VideoCodec::H264}, {"ffv1", VideoCodec::Ffv1}}};
 
 // --codec, --crf, --preset. False for another flag.
 bool ParseVideoSetting(const std::string& flag, ArgReader& reader, VideoSettings& v) {
   if (flag == "--codec") {
-    v.codec = ParseChoice(flag, reader, "h264", VideoCodec::H264, "ffv1", VideoCodec::Ffv1);
+    v.codec = ParseChoice(flag, reader, kCodecNames).value;
   } else if (flag == "--crf") {
     v.crf = ParseInt(flag, reader.Value(flag), 0, 51);
   } else if (flag == "--preset") {
@@ -468,6 +564,7 @@ void ReadFlags(ArgReader& reader, const std::string& command, std::string& posit
 void ParseRender(ArgReader& reader, Invocation& inv) {
   RenderOptions& opt = inv.render;
   std::set<std::string> seen;
+  RenderFlags renderFlags(opt.settings);
   ReadFlags(reader, "render", inv.scenePath, "CLIP", seen,
             [&](const std::string& flag, const std::string& token) {
               if (flag == "--output") {
@@ -493,12 +590,13 @@ void ParseRender(ArgReader& reader, Invocation& inv) {
               } else if (flag == "--skip-existing") {
                 reader.NoValue(flag);
                 opt.skipExisting = true;
-              } else if (!ParseRenderSetting(flag, reader, opt.settings) &&
+              } else if (!renderFlags.Parse(flag, reader) &&
                          !ParseVideoSetting(flag, reader, opt.video)) {
                 return false;
               }
               return true;
             });
+  renderFlags.Finish();
   const bool video = IsVideoPath(opt.beautyPath);
   for (const std::string& f : kVideoFlags)
     if (seen.contains(f) && !video) throw UsageError(f + " needs a video output (-o out.mp4)");
@@ -554,6 +652,7 @@ void ParseEncode(ArgReader& reader, Invocation& inv) {
 void ParseCheck(ArgReader& reader, Invocation& inv) {
   CheckOptions& opt = inv.check;
   std::set<std::string> seen;
+  RenderFlags renderFlags(opt.settings);
   ReadFlags(reader, "check", inv.scenePath, "CLIP", seen,
             [&](const std::string& flag, const std::string&) {
               if (flag == "--against") {
@@ -567,11 +666,12 @@ void ParseCheck(ArgReader& reader, Invocation& inv) {
               } else if (flag == "--quiet") {
                 reader.NoValue(flag);
                 opt.quiet = true;
-              } else if (!ParseRenderSetting(flag, reader, opt.settings)) {
+              } else if (!renderFlags.Parse(flag, reader)) {
                 return false;
               }
               return true;
             });
+  renderFlags.Finish();
   if (opt.againstPath.empty()) throw UsageError("check: missing --against REF.framemd5");
   if (!opt.referenceFrames.empty() && !IsFramePattern(opt.referenceFrames))
     throw UsageError("--reference-frames: '" + opt.referenceFrames +
@@ -583,6 +683,7 @@ void ParseCheck(ArgReader& reader, Invocation& inv) {
 void ParseSheet(ArgReader& reader, Invocation& inv) {
   SheetOptions& opt = inv.sheet;
   std::set<std::string> seen;
+  RenderFlags renderFlags(opt.settings);
   ReadFlags(reader, "sheet", inv.scenePath, "CLIP", seen,
             [&](const std::string& flag, const std::string& token) {
               if (flag == "--output") {
@@ -598,7 +699,35 @@ void ParseSheet(ArgReader& reader, Invocation& inv) {
               } else if (flag == "--quiet") {
                 reader.NoValue(flag);
                 opt.quiet = true;
-              } else if (!ParseRenderSetting(flag, reader, opt.settings)) {
+              } else if (!renderFlags.Parse(flag, reader)) {
+                return false;
+              }
+              return true;
+            });
+  renderFlags.Finish();
+}
+
+// The options that shape the frame but not how it is traced: the sweep sets those.
+const std::set<std::string> kTradeoffRenderFlags = {"--size", "--threads", "--tile"};
+
+void ParseTradeoff(ArgReader& reader, Invocation& inv) {
+  TradeoffOptions& opt = inv.tradeoff;
+  std::set<std::string> seen;
+  RenderFlags renderFlags(opt.settings);
+  ReadFlags(reader, "tradeoff", inv.scenePath, "SCENE", seen,
+            [&](const std::string& flag, const std::string&) {
+              if (flag == "--frame") {
+                opt.frame = ParseInt(flag, reader.Value(flag), std::numeric_limits<int>::min(),
+                                     std::numeric_limits<int>::max());
+              } else if (flag == "--out") {
+                opt.outDir = reader.Value(flag);
+                if (opt.outDir.empty()) throw UsageError("--out: the folder name is empty");
+              } else if (flag == "--repeat") {
+                opt.repeat = ParseInt(flag, reader.Value(flag), 1, 1000);
+              } else if (flag == "--quiet") {
+                reader.NoValue(flag);
+                opt.quiet = true;
+              } else if (!kTradeoffRenderFlags.contains(flag) || !renderFlags.Parse(flag, reader)) {
                 return false;
               }
               return true;
@@ -611,8 +740,8 @@ void ParseSceneOnly(ArgReader& reader, Invocation& inv, const std::string& comma
             [](const std::string&, const std::string&) { return false; });
 }
 
-const std::set<std::string_view> kCommands = {"render", "encode",   "check",
-                                              "sheet",  "validate", "info"};
+const std::set<std::string_view> kCommands = {"render",   "encode", "check",   "sheet",
+                                              "validate", "info",   "tradeoff"};
 
 }  // namespace
 
@@ -675,6 +804,9 @@ Invocation ParseCommandLine(const std::vector<std::string>& args) {
   } else if (first == "sheet") {
     inv.command = Command::Sheet;
     ParseSheet(reader, inv);
+  } else if (first == "tradeoff") {
+    inv.command = Command::Tradeoff;
+    ParseTradeoff(reader, inv);
   } else {
     inv.command = first == "validate" ? Command::Validate : Command::Info;
     ParseSceneOnly(reader, inv, first);
@@ -690,6 +822,7 @@ std::string HelpText(const std::string& topic) {
   if (topic == "sheet") return SheetHelp();
   if (topic == "validate") return ValidateHelp();
   if (topic == "info") return InfoHelp();
+  if (topic == "tradeoff") return TradeoffHelp();
   throw UsageError("help: unknown command '" + topic + "'");
 }
 

@@ -28,7 +28,7 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class Command { Help, Version, Render, Encode, Check, Sheet, Validate, Info };
+enum class Command { Help, Version, Render, Encode, Check, Sheet, Validate, Info, Tradeoff };
 
 // `--frames A-B[:STEP]` or `--frames N`: A, A + STEP, ... up to B.
 struct FrameSpec {
@@ -80,6 +80,15 @@ struct SheetOptions {
   bool quiet = false;
 };
 
+// `tradeoff`: every method and setting timed and compared with a reference render of one frame.
+struct TradeoffOptions {
+  std::optional<int> frame;  // empty: the clip's first frame
+  std::string outDir;        // empty: the current directory
+  int repeat = 3;            // timed renders per setting; the median is reported
+  RenderSettings settings;   // size, threads and tile only; the sweep sets the rest
+  bool quiet = false;
+};
+
 inline constexpr int kSheetDefaultThumbnails = 24;
 inline constexpr int kSheetDefaultColumns = 6;
 inline constexpr int kSheetDefaultWidth = 160;
@@ -92,6 +101,7 @@ struct Invocation {
   EncodeOptions encode;
   CheckOptions check;
   SheetOptions sheet;
+  TradeoffOptions tradeoff;
 };
 
 // `args` excludes the program name. Throws UsageError.

@@ -37,6 +37,11 @@ Exit RunCheck(const std::string& clipPath, const CheckOptions& options, const Ru
 
 void RunSheet(const std::string& clipPath, const SheetOptions& options, const RunContext& run);
 
+// Writes tradeoff.csv, tradeoff.md and tradeoff.png into options.outDir; prints one progress
+// line per setting to `err`, then "wrote PATH" for each file.
+void RunTradeoff(const std::string& scenePath, const TradeoffOptions& options,
+                 const RunContext& run);
+
 // Prints "CLIP: ok"; throws ConfigError with every problem otherwise.
 void RunValidate(const std::string& clipPath, std::ostream& out);
 

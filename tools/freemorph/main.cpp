@@ -61,6 +61,10 @@ int Run(const std::vector<std::string>& args) {
       CatchInterrupt();
       RunSheet(inv.scenePath, inv.sheet, context);
       return Code(Exit::Ok);
+    case Command::Tradeoff:
+      CatchInterrupt();
+      RunTradeoff(inv.scenePath, inv.tradeoff, context);
+      return Code(Exit::Ok);
     case Command::Validate:
       RunValidate(inv.scenePath, std::cout);
       return Code(Exit::Ok);
