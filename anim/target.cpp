@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 
+#include "anim/blend_table.h"
 #include "anim/shape_table.h"
 #include "anim/suggest.h"
 #include "core/free_form.h"
@@ -323,9 +324,16 @@ class Walker {
       if (r.slot) r.slot->clampToUnit = true;
       return r;
     }
-    const Segment* k =
-        NextName({"translate", "rotate", "scale", "bounds", "material", "freeform"}, Here(),
-                 {"name", "visible"}, Here() + " is a free form, not a morph", {"morph"});
+    const char* body = o.tree ? "tree" : "freeform";
+    std::string context;
+    if (!AtEnd() && !segments_[next_].isIndex) {
+      const std::string& name = segments_[next_].name;
+      context = Here() + (o.tree ? " is a tree, not a " : " is a free form, not a ") +
+                (name == "freeform" ? "free form" : name);
+    }
+    const Segment* k = NextName({"translate", "rotate", "scale", "bounds", "material", body},
+                                Here(), {"name", "visible"}, context,
+                                o.tree ? Names{"morph", "freeform"} : Names{"morph", "tree"});
     if (!k) return Failed();
     if (k->name == "translate" || k->name == "rotate" || k->name == "scale")
       return Transform(o.transform, k->name);
@@ -348,7 +356,108 @@ class Walker {
       }
       return Material(o.material);
     }
+    if (k->name == "tree") return TreeNode(*o.tree);
     return FreeForm(o.freeform);
+  }
+
+  // A node's values are the keys of its map, except that a morph node's from, to and s and a
+  // transform node's translate, rotate and scale are addressed without the kind's own key
+  // (`tree.s`, not `tree.morph.s`).
+  TargetResult TreeNode(TreeNodeDesc& n) {
+    const std::string here = Here();
+    const std::size_t operands = n.kind == TreeKind::Morph       ? 2
+                                 : n.kind == TreeKind::Transform ? 1
+                                                                 : 0;
+    if (operands != 0 && n.operands.size() != operands) {
+      Fail(here + " has " + Plural(n.operands.size(), "operand", "operands") + ", not " +
+           std::to_string(operands));
+      return Failed();
+    }
+    switch (n.kind) {
+      case TreeKind::FreeForm: {
+        const Segment* s = NextName({"freeform"}, here + " (a freeform leaf)", {});
+        if (!s) return Failed();
+        return FreeForm(n.freeform);
+      }
+      case TreeKind::Object:
+        Fail(here + " is the object leaf '" + n.object + "': animate objects." + n.object +
+             " instead");
+        return Failed();
+      case TreeKind::Union:
+      case TreeKind::Intersection:
+      case TreeKind::Subtraction: {
+        const char* key = n.kind == TreeKind::Union          ? "union"
+                          : n.kind == TreeKind::Intersection ? "intersection"
+                                                             : "subtraction";
+        const char* article = n.kind == TreeKind::Intersection ? "an " : "a ";
+        const Segment* s = NextName({key}, here + " (" + article + key + " node)", {});
+        if (!s) return Failed();
+        return Operand(n);
+      }
+      case TreeKind::Morph: {
+        const std::string context =
+            here + " is a morph node: its values are s, from and to, without 'morph'";
+        const Segment* s =
+            NextName({"s", "from", "to"}, here + " (a morph node)", {}, context, {"morph"});
+        if (!s) return Failed();
+        if (s->name == "from") return TreeNode(n.operands[0]);
+        if (s->name == "to") return TreeNode(n.operands[1]);
+        TargetResult r = Number(&n.s, {UnitInterval, "s must be in [0, 1]"});
+        if (r.slot) r.slot->clampToUnit = true;
+        return r;
+      }
+      case TreeKind::Transform: {
+        const std::string context =
+            here + " is a transform node: its values are translate, rotate, scale and of, " +
+            "without 'transform'";
+        const Segment* s = NextName({"translate", "rotate", "scale", "of"},
+                                    here + " (a transform node)", {}, context, {"transform"});
+        if (!s) return Failed();
+        if (s->name == "of") return TreeNode(n.operands[0]);
+        return Transform(n.transform, s->name);
+      }
+      case TreeKind::Blend: {
+        const BlendInfo* info = BlendInfoOf(n.blend);
+        if (!info) {
+          Fail(here + " names an operator that is not a blend");
+          return Failed();
+        }
+        Names values;
+        for (const BlendParamInfo& p : info->params) values.push_back(p.name);
+        values.push_back("of");
+        const std::string what = here + " (" + std::string(info->withArticle) + ")";
+        std::string elsewhereMessage;
+        if (!AtEnd() && !segments_[next_].isIndex)
+          elsewhereMessage = here + " is " + std::string(info->withArticle) + ": it has no '" +
+                             segments_[next_].name + "'";
+        const Segment* s = NextName(values, what, {"blend"}, elsewhereMessage, AllBlendParams());
+        if (!s) return Failed();
+        if (s->name == "of") return Operand(n);
+        for (std::size_t i = 0; i < info->params.size(); ++i) {
+          const BlendParamInfo& p = info->params[i];
+          if (p.name == s->name) return Number(&n.params[i], {p.ok, std::string(p.rule)});
+        }
+        return Failed();
+      }
+    }
+    return Failed();
+  }
+
+  // The next segment as the index of one of the node's operands, then that operand.
+  TargetResult Operand(TreeNodeDesc& n) {
+    const std::string here = Here();
+    if (AtEnd() || !segments_[next_].isIndex) {
+      Fail(here + " is a list: address an operand by index, " + here + "[0]");
+      return Failed();
+    }
+    const Segment& s = segments_[next_++];
+    if (s.index >= n.operands.size()) {
+      Fail(Here() + " does not exist: " + here + " has " +
+           Plural(n.operands.size(), "operand", "operands"));
+      return Failed();
+    }
+    Canonical(Bracket(s.index));
+    return TreeNode(n.operands[s.index]);
   }
 
   TargetResult Transform(TransformDesc& t, std::string_view which) {
