@@ -303,3 +303,116 @@ TEST(FrustumBox, ContainsEveryPixelRayOfTheRectangle) {
 
 }  // namespace
 }  // namespace fm
+
+namespace fm {
+namespace {
+
+// Random trees over every operator: three levels, leaves random ellipsoids with a perturbation.
+struct RandomTree {
+  std::vector<Perturbation<double>> perturbations;
+  std::vector<TreeNode<double>> nodes;
+  std::vector<FreeFormView<double>> leaves;
+
+  RandomTree(std::mt19937& rng, int degree) {
+    std::uniform_real_distribution<double> u(-1, 1), r(0.3, 1.2);
+    const int leafCount = 8;
+    perturbations.reserve(leafCount);
+    const Box<double> box{Vec3<double>(-4), Vec3<double>(4)};
+    for (int i = 0; i < leafCount; ++i) {
+      perturbations.push_back({SphereQuadric({u(rng), u(rng), u(rng)}, r(rng)), 3 * u(rng)});
+      leaves.push_back({EllipsoidQuadric({u(rng), u(rng), u(rng)}, {r(rng), r(rng), r(rng)}),
+                        &perturbations.back(), 1, degree, box, 0});
+    }
+    // Postfix of a balanced binary tree over the eight leaves.
+    std::uniform_int_distribution<int> pick(int(NodeOp::Union), int(NodeOp::SmoothIntersection));
+    auto op = [&] {
+      BlendOp<double> b{NodeOp(pick(rng)), {0, 0, 0}};
+      switch (b.op) {
+        case NodeOp::Morph: b.p[0] = 0.5 * (u(rng) + 1); break;
+        case NodeOp::RUnion: case NodeOp::RIntersection: b.p[0] = 0.9 * u(rng); break;
+        case NodeOp::R0mUnion: case NodeOp::R0mIntersection: b.p[0] = 1 + (u(rng) > 0); break;
+        case NodeOp::RicciUnion: case NodeOp::RicciIntersection: b.p[0] = 0.5 + 8 * r(rng); break;
+        case NodeOp::PaskoUnion: case NodeOp::PaskoIntersection:
+          b.p[0] = u(rng), b.p[1] = r(rng), b.p[2] = r(rng);
+          break;
+        case NodeOp::SuperellipticUnion: case NodeOp::SuperellipticIntersection:
+        case NodeOp::LimingUnion: case NodeOp::LimingIntersection:
+          b.p[0] = r(rng), b.p[1] = r(rng);
+          b.p[2] = b.op == NodeOp::LimingUnion || b.op == NodeOp::LimingIntersection
+                       ? 0.05 + 0.4 * r(rng) / 1.2
+                       : 1 + 2 * r(rng);
+          break;
+        case NodeOp::SmoothUnion: case NodeOp::SmoothIntersection: b.p[0] = r(rng); break;
+        default: break;
+      }
+      return TreeNode<double>{b, -1};
+    };
+    for (int pair = 0; pair < 2; ++pair) {
+      for (int q = 0; q < 2; ++q) {
+        nodes.push_back(Leaf(4 * pair + 2 * q));
+        nodes.push_back(Leaf(4 * pair + 2 * q + 1));
+        nodes.push_back(op());
+      }
+      nodes.push_back(op());
+    }
+    nodes.push_back(op());
+  }
+
+  TreeView<double> View() const {
+    return {nodes.data(), int(nodes.size()), leaves.data(), int(leaves.size()),
+            {Vec3<double>(-4), Vec3<double>(4)}, 0};
+  }
+};
+
+TEST(TreeRange, ContainsEverySampledValueOverRandomBoxes) {
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> u(-1.5, 1.5), w(0.0, 0.8), s(0, 1);
+  int outside = 0, samples = 0, undecided = 0;
+  for (int i = 0; i < 10000; ++i) {
+    const RandomTree tree(rng, 1 + i % 8);
+    const TreeView<double> view = tree.View();
+    const Vec3<double> lo(u(rng), u(rng), u(rng));
+    const Box<double> box{lo, lo + Vec3<double>(w(rng), w(rng), w(rng))};
+    const Interval<double> range = TreeRange(view, box);
+    undecided += range.maybeNaN || !IsFinite(range.lo) || !IsFinite(range.hi);
+    for (int k = 0; k < 16; ++k) {
+      const Vec3<double> p = box.lo + Vec3<double>(s(rng), s(rng), s(rng)) * (box.hi - box.lo);
+      const double v = TreeValue(view, p);
+      ++samples;
+      if (!range.Contains(v) && !range.maybeNaN) ++outside;
+    }
+  }
+  EXPECT_EQ(samples, 160000);
+  EXPECT_EQ(outside, 0);
+  EXPECT_LT(undecided, 100);  // a bound that is everything would pass trivially
+}
+
+TEST(TreeRange, ContainsEverySampledValueAlongRandomRaySegments) {
+  // The mean-value form along a ray: the bound that interval bisection trusts.
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> u(-1, 1), len(0.0, 1.0), s(0, 1);
+  int outside = 0, undecided = 0;
+  for (int i = 0; i < 10000; ++i) {
+    const RandomTree tree(rng, 1 + i % 8);
+    const TreeView<double> view = tree.View();
+    const Vec3<double> o = 4.0 * glm::normalize(Vec3<double>(u(rng), u(rng), u(rng)));
+    const Vec3<double> d = glm::normalize(Vec3<double>(u(rng), u(rng), u(rng)) - o);
+    const double ta = 2.0 + 3.0 * s(rng);
+    const double tb = ta + len(rng) * std::pow(10.0, -4.0 * s(rng));
+    const Interval<double> range = TreeSegmentRange(view, o, d, ta, tb);
+    undecided += range.maybeNaN || !IsFinite(range.lo) || !IsFinite(range.hi);
+    for (int k = 0; k < 16; ++k) {
+      const double t = ta + s(rng) * (tb - ta);
+      const double v = TreeValue(view, o + t * d);
+      // The point is evaluated in 3D, the bound along the ray: both round, so allow the
+      // difference of their roundings.
+      const double slack = 1e-12 * (1.0 + std::abs(v));
+      if (!range.maybeNaN && (v < range.lo - slack || v > range.hi + slack)) ++outside;
+    }
+  }
+  EXPECT_EQ(outside, 0);
+  EXPECT_LT(undecided, 100);
+}
+
+}  // namespace
+}  // namespace fm
