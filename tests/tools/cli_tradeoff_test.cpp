@@ -70,12 +70,12 @@ TEST_F(CliTradeoff, TinyRunWritesEveryRowTheTableAndThePlot) {
   std::getline(csv, line);
   EXPECT_EQ(line,
             "method,precision,steps,bisections,tolerance,ms_per_frame,wrong_pixel_share,"
-            "depth_err_max,depth_err_p99,normal_err_max_deg,error,pareto");
+            "depth_err_max,depth_err_p99,depth_err_mean,normal_err_max_deg,error,pareto");
   const std::vector<cli::TradeoffSetting> sweep = cli::TradeoffSweep(false);
   std::size_t rows = 0, front = 0;
   while (std::getline(csv, line)) {
     const std::vector<std::string> c = Split(line, ',');
-    ASSERT_EQ(c.size(), 12u) << line;
+    ASSERT_EQ(c.size(), 13u) << line;
     ASSERT_LT(rows, sweep.size()) << line;
     const cli::TradeoffSetting& s = sweep[rows++];
     EXPECT_EQ(c[0], cli::MethodName(s.method)) << line;
@@ -90,15 +90,15 @@ TEST_F(CliTradeoff, TinyRunWritesEveryRowTheTableAndThePlot) {
       EXPECT_NEAR(Number(c[4]), s.interval.tolerance, 1e-6 * s.interval.tolerance) << line;
     else
       EXPECT_EQ(c[4], "") << line;
-    for (int i = 5; i <= 10; ++i) EXPECT_GE(Number(c[std::size_t(i)]), 0.0) << i << ": " << line;
+    for (int i = 5; i <= 11; ++i) EXPECT_GE(Number(c[std::size_t(i)]), 0.0) << i << ": " << line;
     EXPECT_GT(Number(c[5]), 0.0) << line;    // ms per frame
     EXPECT_LE(Number(c[6]), 1.0) << line;    // a share
-    EXPECT_LE(Number(c[9]), 180.0) << line;  // an angle
-    EXPECT_TRUE(c[11] == "0" || c[11] == "1") << line;
-    front += c[11] == "1";
+    EXPECT_LE(Number(c[10]), 180.0) << line;  // an angle
+    EXPECT_TRUE(c[12] == "0" || c[12] == "1") << line;
+    front += c[12] == "1";
     if (rows == 1) {  // double exact: the reference itself
       EXPECT_EQ(line.substr(0, 16), "exact,double,,,,") << line;
-      for (int i = 6; i <= 10; ++i) EXPECT_EQ(c[std::size_t(i)], "0") << i << ": " << line;
+      for (int i = 6; i <= 11; ++i) EXPECT_EQ(c[std::size_t(i)], "0") << i << ": " << line;
     }
   }
   EXPECT_EQ(rows, sweep.size());

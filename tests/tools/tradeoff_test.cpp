@@ -41,6 +41,7 @@ TEST(TradeoffMetrics, HandComputedFourPixels) {
   EXPECT_EQ(a.bothHit, 2u);
   EXPECT_EQ(a.depthErrMax, 0.5);
   EXPECT_EQ(a.depthErrP99, 0.5);  // rank ceil(0.99 * 2) = 2 of {0, 0.5}
+  EXPECT_EQ(a.depthErrMean, 0.25);
   EXPECT_NEAR(a.normalErrMaxDeg, 45.0, 1e-5);
 }
 
@@ -50,6 +51,7 @@ TEST(TradeoffMetrics, AFrameAgainstItselfHasNoError) {
   EXPECT_EQ(a.wrongPixelShare, 0.0);
   EXPECT_EQ(a.depthErrMax, 0.0);
   EXPECT_EQ(a.depthErrP99, 0.0);
+  EXPECT_EQ(a.depthErrMean, 0.0);
   EXPECT_EQ(a.normalErrMaxDeg, 0.0);
   EXPECT_EQ(a.bothHit, 2u);
 }
@@ -103,8 +105,9 @@ TEST(TradeoffMetrics, MeanDepthCombinedErrorAndMedian) {
   EXPECT_EQ(MeanHitDepth(Frame({kMiss}, {0, 0, 0})), 1.0);
   FrameAccuracy a;
   a.wrongPixelShare = 0.01;
-  a.depthErrP99 = 0.5;
-  a.depthErrMax = 100;  // not part of it
+  a.depthErrMean = 0.5;
+  a.depthErrP99 = 50;   // not part of it
+  a.depthErrMax = 100;  // nor this
   EXPECT_DOUBLE_EQ(CombinedError(a, 4.0), 0.01 + 0.125);
   EXPECT_EQ(Median({3, 1, 2}), 2.0);
   EXPECT_EQ(Median({4, 1, 3, 2}), 2.5);
@@ -165,7 +168,7 @@ TEST(TradeoffTables, CsvAndMarkdownRows) {
   march.setting.precision = Precision::Float;
   march.setting.march = {64, 8};
   march.msPerFrame = 12.34567;
-  march.accuracy = {0.25, 0.5, 0.125, 3.5, 10};
+  march.accuracy = {0.25, 0.5, 0.125, 0.0625, 3.5, 10};
   march.error = 0.28125;
   march.pareto = true;
   TradeoffRow interval;
@@ -174,16 +177,16 @@ TEST(TradeoffTables, CsvAndMarkdownRows) {
   interval.msPerFrame = 2;
   EXPECT_EQ(TradeoffCsv({march, interval}),
             "method,precision,steps,bisections,tolerance,ms_per_frame,wrong_pixel_share,"
-            "depth_err_max,depth_err_p99,normal_err_max_deg,error,pareto\n"
-            "march,float,64,8,,12.3457,0.25,0.5,0.125,3.5,0.28125,1\n"
-            "interval,double,,,1e-05,2.0000,0,0,0,0,0,0\n");
+            "depth_err_max,depth_err_p99,depth_err_mean,normal_err_max_deg,error,pareto\n"
+            "march,float,64,8,,12.3457,0.25,0.5,0.125,0.0625,3.5,0.28125,1\n"
+            "interval,double,,,1e-05,2.0000,0,0,0,0,0,0,0\n");
   const std::string md = TradeoffMarkdown({march, interval}, "Caption.");
   EXPECT_EQ(md.rfind("Caption.\n\n| method | precision |", 0), 0u) << md;
-  EXPECT_NE(md.find("| march | float | 64 | 8 |  | 12.35 | 0.25 | 0.5 | 0.125 | 3.5 | 0.281 | "
-                    "**yes** |\n"),
+  EXPECT_NE(md.find("| march | float | 64 | 8 |  | 12.35 | 0.25 | 0.5 | 0.125 | 0.0625 | 3.5 | "
+                    "0.281 | **yes** |\n"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| interval | double |  |  | 1e-05 | 2.00 | 0 | 0 | 0 | 0 | 0 | |\n"),
+  EXPECT_NE(md.find("| interval | double |  |  | 1e-05 | 2.00 | 0 | 0 | 0 | 0 | 0 | 0 | |\n"),
             std::string::npos)
       << md;
   EXPECT_EQ(SettingText(march.setting), "march float 64 steps 8 bisections");

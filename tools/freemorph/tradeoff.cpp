@@ -34,11 +34,12 @@ std::vector<std::string> Cells(const TradeoffRow& row, const char* timeFormat,
           Format(errorFormat, a.wrongPixelShare),
           Format(errorFormat, a.depthErrMax),
           Format(errorFormat, a.depthErrP99),
+          Format(errorFormat, a.depthErrMean),
           Format(errorFormat, a.normalErrMaxDeg),
           Format(errorFormat, row.error)};
 }
 
-const std::array<const char*, 12> kColumns = {"method",
+const std::array<const char*, 13> kColumns = {"method",
                                               "precision",
                                               "steps",
                                               "bisections",
@@ -47,6 +48,7 @@ const std::array<const char*, 12> kColumns = {"method",
                                               "wrong_pixel_share",
                                               "depth_err_max",
                                               "depth_err_p99",
+                                              "depth_err_mean",
                                               "normal_err_max_deg",
                                               "error",
                                               "pareto"};
@@ -122,6 +124,9 @@ FrameAccuracy CompareWithReference(const FrameBuffers& frame, const FrameBuffers
   }
   a.bothHit = depthErrors.size();
   a.wrongPixelShare = pixels == 0 ? 0.0 : double(wrong) / double(pixels);
+  double sum = 0.0;
+  for (double e : depthErrors) sum += e;
+  a.depthErrMean = depthErrors.empty() ? 0.0 : sum / double(depthErrors.size());
   a.depthErrP99 = NearestRankPercentile(std::move(depthErrors), 99.0);
   return a;
 }
@@ -156,7 +161,7 @@ double MeanHitDepth(const FrameBuffers& frame) {
 }
 
 double CombinedError(const FrameAccuracy& accuracy, double referenceMeanDepth) {
-  return accuracy.wrongPixelShare + accuracy.depthErrP99 / referenceMeanDepth;
+  return accuracy.wrongPixelShare + accuracy.depthErrMean / referenceMeanDepth;
 }
 
 double Median(std::vector<double> values) {

@@ -40,6 +40,7 @@ struct FrameAccuracy {
   double wrongPixelShare = 0;  // pixels hit in one render and missed in the other, of all pixels
   double depthErrMax = 0;      // max |depth − reference depth| over the pixels both hit
   double depthErrP99 = 0;      // its 99th percentile, NearestRankPercentile
+  double depthErrMean = 0;     // its mean: the few large errors p99 passes over still count
   double normalErrMaxDeg = 0;  // the largest angle between the two normals, both hit
   std::size_t bothHit = 0;     // pixels hit in both
 };
@@ -59,7 +60,9 @@ double AngleDegrees(const double* a, const double* b);
 double MeanHitDepth(const FrameBuffers& frame);
 
 // The one number the plot and the Pareto front rank accuracy by: the wrong-pixel share plus the
-// 99th-percentile depth error as a fraction of the reference's mean hit depth.
+// mean depth error as a fraction of the reference's mean hit depth. The mean, not the 99th
+// percentile: a march that steps over a thin feature on fewer than 1% of the pixels lands on a
+// farther surface there, an error the percentile would not see.
 double CombinedError(const FrameAccuracy& accuracy, double referenceMeanDepth);
 
 // The middle of the values (the mean of the two middle ones for an even count); 0 for none.
@@ -83,9 +86,9 @@ struct TradeoffRow {
 };
 
 // One header line, then a line per row: method, precision, steps, bisections, tolerance,
-// ms_per_frame, wrong_pixel_share, depth_err_max, depth_err_p99, normal_err_max_deg, error,
-// pareto (1 or 0). Steps and bisections are empty except for march, tolerance except for
-// interval.
+// ms_per_frame, wrong_pixel_share, depth_err_max, depth_err_p99, depth_err_mean,
+// normal_err_max_deg, error, pareto (1 or 0). Steps and bisections are empty except for march,
+// tolerance except for interval.
 std::string TradeoffCsv(const std::vector<TradeoffRow>& rows);
 
 // `caption` (markdown), then a table of the same columns with the Pareto front's rows marked.

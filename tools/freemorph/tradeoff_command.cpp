@@ -112,7 +112,7 @@ void RunTradeoff(const std::string& scenePath, const TradeoffOptions& options,
       size + ", " + std::to_string(threads) + (threads == 1 ? " thread" : " threads") +
       ", the median of " + std::to_string(options.repeat) + " timed renders per setting. " +
       "Reference: " + SettingText(referenceSetting) +
-      ". error = wrong_pixel_share + depth_err_p99 / " + Short("%.4g", meanDepth) +
+      ". error = wrong_pixel_share + depth_err_mean / " + Short("%.4g", meanDepth) +
       " (the reference's mean hit depth); **yes**: on the Pareto front, where no other setting "
       "is both faster and more accurate.";
   WriteText(csvFile, TradeoffCsv(rows));

@@ -208,7 +208,7 @@ Rgb8Image DrawTradeoffPlot(const std::vector<TradeoffRow>& rows, const std::stri
 
   Text(image, 16, 12, title);
   Text(image, kPlotLeft, kPlotTop - kLineHeight - 8,
-       "error = wrong-pixel share + p99 depth error / mean depth (0 at " +
+       "error = wrong-pixel share + mean depth error / mean hit depth (0 at " +
            TickLabel(kTradeoffErrorFloor, true) + ")");
   const std::string xLabel = "ms per frame (log scale)";
   Text(image, (kPlotLeft + kPlotRight - TextWidth(xLabel, kTextScale)) / 2,
