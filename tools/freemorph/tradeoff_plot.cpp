@@ -25,7 +25,7 @@ constexpr std::array<Colour, 3> kMethodColours = {{{31, 119, 180}, {255, 127, 14
 
 constexpr int kTextScale = 2;
 constexpr int kLineHeight = kGlyphHeight * kTextScale;
-constexpr int kPlotLeft = 100, kPlotRight = kTradeoffPlotWidth - 24;
+constexpr int kPlotLeft = 100, kPlotRight = kTradeoffPlotWidth - 200;  // the legend beside it
 constexpr int kPlotTop = 64, kPlotBottom = kTradeoffPlotHeight - 64;
 constexpr int kPointRadius = 5;
 
@@ -186,28 +186,28 @@ Rgb8Image DrawTradeoffPlot(const std::vector<TradeoffRow>& rows, const std::stri
     Marker(image, px, py, r.setting.precision, kMethodColours[std::size_t(r.setting.method)]);
   }
 
-  // The legend, in the slow and inaccurate corner, where settings seldom fall.
-  const int legendWidth = 350, entry = kLineHeight + 8;
-  const int lx = kPlotRight - legendWidth - 10, ly = kPlotTop + 10;
-  FillRect(image, lx, ly, lx + legendWidth, ly + 5 * entry + 8, kWhite);
-  StrokeRect(image, lx, ly, lx + legendWidth, ly + 5 * entry + 8, kLegendGrey);
-  const int mx = lx + 16, tx = lx + 36;
-  int row = ly + 8;
+  // The legend, right of the plot, where no point can hide under it.
+  const int entry = kLineHeight + 10;
+  const int lx = kPlotRight + 12, ly = kPlotTop;
+  StrokeRect(image, lx, ly, kTradeoffPlotWidth - 12, ly + 6 * entry + 8, kLegendGrey);
+  const int mx = lx + 15, tx = lx + 30;
+  int row = ly + 10;
   for (Method m : {Method::Exact, Method::March, Method::Interval}) {
     Marker(image, mx, row + kLineHeight / 2, Precision::Double, kMethodColours[std::size_t(m)]);
     Text(image, tx, row, MethodName(m));
     row += entry;
   }
-  Marker(image, mx - 6, row + kLineHeight / 2, Precision::Double, kLegendGrey);
-  Marker(image, mx + 7, row + kLineHeight / 2, Precision::Float, kLegendGrey);
-  Text(image, tx, row, "filled double, ring float");
-  row += entry;
+  for (Precision p : {Precision::Double, Precision::Float}) {
+    Marker(image, mx, row + kLineHeight / 2, p, kLegendGrey);
+    Text(image, tx, row, PrecisionName(p));
+    row += entry;
+  }
   Line(image, mx - 12, row + kLineHeight / 2, mx + 12, row + kLineHeight / 2, 2, kFrontLine);
   Disc(image, mx, row + kLineHeight / 2, kPointRadius + 3, kPointRadius, kFrontLine);
   Text(image, tx, row, "Pareto front");
 
-  Text(image, 16, 12, title);
-  Text(image, kPlotLeft, kPlotTop - kLineHeight - 8,
+  Text(image, 16, 10, title);
+  Text(image, 16, kPlotTop - kLineHeight - 12,
        "error = wrong-pixel share + mean depth error / mean hit depth (0 at " +
            TickLabel(kTradeoffErrorFloor, true) + ")");
   const std::string xLabel = "ms per frame (log scale)";

@@ -1,6 +1,7 @@
 #pragma once
 // The picture of a tradeoff run: error against time per frame, both on log scales, a point per
-// setting coloured by method (filled for double, a ring for float), the Pareto front as a line.
+// setting coloured by method (filled for double, a ring for float), the Pareto front's points
+// ringed and joined by a line, the legend to the right of the plot.
 #include <string>
 #include <vector>
 
