@@ -318,7 +318,7 @@ TEST(Clip, EveryExampleClipBuildsAtEveryFrame) {
     animated += clip.Animated();
     for (int f = clip.Frames().first; f <= clip.Frames().last; ++f) {
       const SceneData s = clip.SceneAt(f);
-      EXPECT_GT(s.objects.size() + s.morphs.size(), 0u) << f;
+      EXPECT_GT(s.objects.size() + s.morphs.size() + s.trees.size(), 0u) << f;
     }
     // Half frames too: motion blur and retiming sample between frames.
     EXPECT_NO_THROW(clip.SceneAt(clip.Frames().first + 0.5));
