@@ -68,15 +68,19 @@ BlendReach ReachOf(const BlendOp<double>& op, double c) {
       // 1 − (1 − a/r_a)₊^w − (…)_b >= −c needs (1 − a/r_a)^w <= 1 + c, and likewise for b.
       return IntersectionReach(p[0] * (std::pow(1 + c, 1 / p[2]) - 1),
                                p[1] * (std::pow(1 + c, 1 / p[2]) - 1));
-    case NodeOp::LimingUnion:  // max outside its box; inside it a >= −r_a and b >= −r_b
-      return UnionReach(std::max(c, p[0]), std::max(c, p[1]));
+    case NodeOp::LimingUnion:
+      // −G(1, 1) = 2u − 1 wherever a <= −r_a and b <= −r_b: below −c only while c < 1 − 2u.
+      if (c >= 1 - 2 * p[2]) return {NodeOp::Union, 0, 0, false};
+      return UnionReach(p[0], p[1]);
     case NodeOp::SmoothUnion: return UnionReach(c + p[0] / 6, c + p[0] / 6);  // <= max + k/6
     case NodeOp::Intersection:
     case NodeOp::RIntersection:  // R_α∩ <= min: S >= max − α·min as S² − (max − α·min)² >= 0
     case NodeOp::RicciIntersection:
-    case NodeOp::LimingIntersection:  // >= 0 only where both are, min outside its box
     case NodeOp::SmoothIntersection:
       return IntersectionReach(c, c);
+    case NodeOp::LimingIntersection:
+      // G(Ā, B̄) <= 1 − u, so value >= −c needs min(A, 0) >= −(c + 1 − u), and likewise B.
+      return IntersectionReach(p[0] * (c + 1 - p[2]), p[1] * (c + 1 - p[2]));
   }
   return {NodeOp::Leaf, 0, 0, false};
 }

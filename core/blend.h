@@ -25,7 +25,7 @@ enum class NodeOp : int {
   PaskoIntersection,
   SuperellipticUnion,  // (1 + a/r_a)₊^w + (1 + b/r_b)₊^w − 1; p = {r_a > 0, r_b > 0, w >= 1}
   SuperellipticIntersection,
-  LimingUnion,  // (1 − u)·A·B − u·(A + B − 1)² on its box, A = a/r_a, B = b/r_b; p = {r_a, r_b, u}
+  LimingUnion,  // G(Ā, B̄) + min(A, 0) + min(B, 0), G = (1 − u)AB − u(A + B − 1)²; p = {r_a, r_b, u}
   LimingIntersection,
   SmoothUnion,  // max(a, b) + h³k/6, h = max(k − |a − b|, 0)/k; p[0] = k > 0
   SmoothIntersection,
@@ -194,18 +194,23 @@ FM_CPU_GPU inline Blended<T> SuperellipticUnion(T a, T b, T ra, T rb, T w) {
   return {pa + pb - T(1), da, db};
 }
 
-// On the box 0 <= a <= r_a, 0 <= b <= r_b: (1 − u)·A·B − u·(A + B − 1)², A = a/r_a, B = b/r_b;
-// min(a, b) outside it. The zero set runs from (r_a, 0) to (0, r_b) and the sign agrees with
-// min's on every edge of the box for u <= 1/2, so the solid is continuous though the value is not.
+// The seed's conic blend, G = (1 − u)·A·B − u·(A + B − 1)² with A = a/r_a, B = b/r_b, on the
+// box 0 <= A, B <= 1, extended continuously: G(Ā, B̄) + min(A, 0) + min(B, 0), Ā and B̄ clamped
+// to [0, 1]. Its zero set runs from (r_a, 0) to (0, r_b) inside the box and along the faces
+// a = 0, b = 0 beyond it. Switching to min(a, b) outside the box instead would be discontinuous:
+// on the face b = 0 min tends to 0 from below while G is −u(A − 1)², a limit of 0 that bounds
+// cannot tell from a surface. Values are in units of r (A and B).
 template <class T>
 FM_CPU_GPU inline Blended<T> LimingIntersection(T a, T b, T ra, T rb, T u) {
-  if (a >= T(0) && a <= ra && b >= T(0) && b <= rb) {
-    const T A = a / ra, B = b / rb;
-    const T c1 = T(1) - u;
-    const T P = A + B - T(1);
-    return {c1 * A * B - u * (P * P), (c1 * B - T(2) * u * P) / ra, (c1 * A - T(2) * u * P) / rb};
-  }
-  return a <= b ? First(a) : Second(b);
+  const T A = a / ra, B = b / rb;
+  const T Ac = Clamp(A, T(0), T(1)), Bc = Clamp(B, T(0), T(1));
+  const T c1 = T(1) - u;
+  const T P = Ac + Bc - T(1);
+  const T gA = c1 * Bc - T(2) * u * P, gB = c1 * Ac - T(2) * u * P;
+  const T value = c1 * Ac * Bc - u * (P * P) + Min(A, T(0)) + Min(B, T(0));
+  const T da = (A < T(0) ? T(1) : A < T(1) ? gA : T(0)) / ra;
+  const T db = (B < T(0) ? T(1) : B < T(1) ? gB : T(0)) / rb;
+  return {value, da, db};
 }
 
 // max(a, b) + h³k/6, h = max(k − |a − b|, 0)/k.
@@ -344,21 +349,22 @@ FM_CPU_GPU inline Interval<T> PaskoUnionRange(Interval<T> a, Interval<T> b, T a0
   return NoNaNEnds(R0Range(a, b) + Over(a0, den));
 }
 
-// The in-box polynomial's natural extension (in ApplyBlend's order), min's range outside, and
-// their hull where the intervals straddle the box.
+// The natural extension, in ApplyBlend's order: clamping and min(·, 0) are monotone.
 template <class T>
 FM_CPU_GPU inline Interval<T> LimingIntersectionRange(Interval<T> a, Interval<T> b, T ra, T rb,
                                                       T u) {
-  const Interval<T> outside = Min(a, b);
-  const Interval<T> aIn{Max(a.lo, T(0)), Min(a.hi, ra), a.maybeNaN};
-  const Interval<T> bIn{Max(b.lo, T(0)), Min(b.hi, rb), b.maybeNaN};
-  if (!(aIn.lo <= aIn.hi && bIn.lo <= bIn.hi)) return outside;  // no point in the box
-  const Interval<T> A = DividedBy(aIn, ra), B = DividedBy(bIn, rb);
+  const Interval<T> A = DividedBy(a, ra), B = DividedBy(b, rb);
+  auto clamp = [](Interval<T> x) {
+    return Interval<T>{Clamp(x.lo, T(0), T(1)), Clamp(x.hi, T(0), T(1)), x.maybeNaN};
+  };
+  auto negativePart = [](Interval<T> x) {
+    return Interval<T>{Min(x.lo, T(0)), Min(x.hi, T(0)), x.maybeNaN};
+  };
+  const Interval<T> Ac = clamp(A), Bc = clamp(B);
   const Interval<T> one = Interval<T>::Point(T(1));
-  const Interval<T> P = A + B - one;
-  const Interval<T> inside = NoNaNEnds((one - Interval<T>::Point(u)) * A * B - u * Square(P));
-  const bool allInside = a.lo >= T(0) && a.hi <= ra && b.lo >= T(0) && b.hi <= rb;
-  return allInside ? inside : Hull(inside, outside);
+  const Interval<T> P = Ac + Bc - one;
+  const Interval<T> g = (one - Interval<T>::Point(u)) * Ac * Bc - u * Square(P);
+  return NoNaNEnds(g + negativePart(A) + negativePart(B));
 }
 
 // exp(−x) is 0 in T once x passes −ln(smallest subnormal) = (digits − min_exponent)·ln 2
@@ -383,15 +389,6 @@ template <class T> FM_CPU_GPU inline Side SmoothUnionDecided(Interval<T> a, Inte
   if (!(k > T(0))) return Side::Both;
   if (a.lo - b.hi >= k) return Side::First;
   if (b.lo - a.hi >= k) return Side::Second;
-  return Side::Both;
-}
-
-template <class T>
-FM_CPU_GPU inline Side LimingIntersectionDecided(Interval<T> a, Interval<T> b, T ra, T rb) {
-  const bool someInBox = Max(a.lo, T(0)) <= Min(a.hi, ra) && Max(b.lo, T(0)) <= Min(b.hi, rb);
-  if (someInBox) return Side::Both;
-  if (a.hi <= b.lo) return Side::First;
-  if (b.hi < a.lo) return Side::Second;  // strict: at a tie min returns a, whose bits may differ
   return Side::Both;
 }
 
@@ -460,8 +457,6 @@ FM_CPU_GPU Side BlendDecided(const BlendOp<T>& op, Interval<T> a, Interval<T> b)
       break;
     case NodeOp::RicciUnion: return RicciUnionDecided(a, b, p[0]);
     case NodeOp::RicciIntersection: return RicciUnionDecided(-a, -b, p[0]);
-    case NodeOp::LimingUnion: return LimingIntersectionDecided(-a, -b, p[0], p[1]);
-    case NodeOp::LimingIntersection: return LimingIntersectionDecided(a, b, p[0], p[1]);
     case NodeOp::SmoothUnion: return SmoothUnionDecided(a, b, p[0]);
     case NodeOp::SmoothIntersection: return SmoothUnionDecided(-a, -b, p[0]);
     default: break;  // the others add or take material everywhere, if only a little

@@ -7,11 +7,19 @@ namespace fm {
 QuadricSetBounds BoundsOfQuadricSet(const Quadric<double>& q) {
   const Mat3<double> a = QuadraticMatrix(q);
   const Mat3<double> negA = -a;
-  // Sylvester's criterion on -A.
+  // Sylvester's criterion on -A, with minors measured against the matrix's scale: a rotated slab
+  // or cylinder (rank 1 or 2) has minors of rounding size, 1e-17 of its scale, whose sign means
+  // nothing. A set that thin along an axis, 1e-12 of its other extents, is taken as unbounded.
+  double scale2 = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) scale2 += negA[i][j] * negA[i][j];
+  const double s = std::sqrt(scale2);
   const double m1 = negA[0][0];
   const double m2 = negA[0][0] * negA[1][1] - negA[0][1] * negA[1][0];
   const double m3 = glm::determinant(negA);
-  if (!(m1 > 0 && m2 > 0 && m3 > 0)) return {QuadricSetKind::Unbounded, {}};
+  constexpr double kRelative = 1e-12;
+  if (!(m1 > kRelative * s && m2 > kRelative * s * s && m3 > kRelative * s * s * s))
+    return {QuadricSetKind::Unbounded, {}};
   const Mat3<double> inv = glm::inverse(negA);
   const Vec3<double> center = 0.5 * (inv * LinearPart(q));  // -½A⁻¹L = ½(-A)⁻¹L
   const double peak = q.Value(center);

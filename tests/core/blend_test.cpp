@@ -82,8 +82,9 @@ LD Plus(LD x) { return x > 0 ? x : 0; }
 
 LD TextbookLimingIntersection(LD a, LD b, LD ra, LD rb, LD u) {
   const LD A = a / ra, B = b / rb;
-  if (A >= 0 && A <= 1 && B >= 0 && B <= 1) return (1 - u) * A * B - u * (A + B - 1) * (A + B - 1);
-  return std::min(a, b);
+  const LD Ac = std::clamp(A, LD(0), LD(1)), Bc = std::clamp(B, LD(0), LD(1));
+  return (1 - u) * Ac * Bc - u * (Ac + Bc - 1) * (Ac + Bc - 1) + std::min(A, LD(0)) +
+         std::min(B, LD(0));
 }
 
 LD TextbookSmoothMax(LD a, LD b, LD k) {
@@ -189,7 +190,10 @@ TEST(Blend, ValuesAtHandDerivedPoints) {
   // Liming at A = B = 1/2, u = 1/4: 0.75 · 0.25 − 0.25 · 0² = 0.1875.
   EXPECT_DOUBLE_EQ(Value(Op(N::LimingIntersection, 1, 1, 0.25), 0.5, 0.5), 0.1875);
   EXPECT_DOUBLE_EQ(Value(Op(N::LimingUnion, 1, 1, 0.25), -0.5, -0.5), -0.1875);
-  EXPECT_DOUBLE_EQ(Value(Op(N::LimingIntersection, 1, 1, 0.25), 3, 2), 2);  // min outside
+  // Beyond the box the clamped G: at (3, 2), G(1, 1) = 0.75 − 0.25 = 0.5; below it, min(A, 0)
+  // is added: at (−0.5, 0.5), G(0, 0.5) − 0.5 = −0.25 · 0.25 − 0.5.
+  EXPECT_DOUBLE_EQ(Value(Op(N::LimingIntersection, 1, 1, 0.25), 3, 2), 0.5);
+  EXPECT_DOUBLE_EQ(Value(Op(N::LimingIntersection, 1, 1, 0.25), -0.5, 0.5), -0.5625);
   // Smooth max at k = 1/2, (0.2, 0): h = 0.6, 0.2 + 0.216 · 0.5/6 = 0.218.
   EXPECT_DOUBLE_EQ(Value(Op(N::SmoothUnion, 0.5), 0.2, 0), 0.218);
   EXPECT_DOUBLE_EQ(Value(Op(N::SmoothUnion, 1), 0, 0), 1.0 / 6);
@@ -481,36 +485,38 @@ TEST(Blend, HugeInputsStayFinite) {
   EXPECT_NEAR(g, 1e20f, 1e14f);
 }
 
-TEST(Blend, LimingSurfaceIsContinuousAcrossTheBoxEdges) {
-  // Just inside and just outside each edge of the box the value has the same sign (or is 0), so
-  // the solid does not jump there though the value does; u <= 1/2 is what makes it so.
-  auto signFlips = [](double ra, double rb, double u) {
+TEST(Blend, LimingIsContinuousAcrossTheBoxEdges) {
+  // Just inside and just outside each edge of the box the values agree to the step: a value that
+  // jumped there (min(a, b) outside the box) would tend to 0 along the faces a = 0 and b = 0 while
+  // G does not, a limit that interval bounds cannot tell from a surface.
+  auto largestJump = [](double ra, double rb, double u) {
     const BlendOp<double> op = Op(NodeOp::LimingIntersection, ra, rb, u);
     const double d = 1e-9;
-    int flips = 0;
-    for (int i = 1; i < 200; ++i) {
+    double jump = 0;
+    for (int i = 0; i <= 200; ++i) {
       const double t = i / 200.0;
       const double pairs[4][4] = {
-          {0, t * rb, -d, t * rb},                   // edge a = 0, outside a < 0
-          {ra, t * rb, ra * (1 + d), t * rb},        // edge a = r_a
-          {t * ra, 0, t * ra, -d},                   // edge b = 0
-          {t * ra, rb, t * ra, rb * (1 + d)}};       // edge b = r_b
-      for (const auto& q : pairs) {
-        const double in = Value(op, q[0], q[1]), out = Value(op, q[2], q[3]);
-        if ((in > 0 && out < 0) || (in < 0 && out > 0)) ++flips;
-      }
+          {0, t * rb, -d * ra, t * rb},                // edge a = 0, outside a < 0
+          {ra, t * rb, ra * (1 + d), t * rb},          // edge a = r_a
+          {t * ra, 0, t * ra, -d * rb},                // edge b = 0
+          {t * ra, rb, t * ra, rb * (1 + d)}};         // edge b = r_b
+      for (const auto& q : pairs)
+        jump = std::max(jump, std::abs(Value(op, q[0], q[1]) - Value(op, q[2], q[3])));
     }
-    return flips;
+    return jump;
   };
   for (double u : {0.05, 0.25, 0.4, 0.5}) {
-    EXPECT_EQ(signFlips(1, 1, u), 0) << "u=" << u;
-    EXPECT_EQ(signFlips(0.4, 2.5, u), 0) << "u=" << u;
+    EXPECT_LE(largestJump(1, 1, u), 1e-8) << "u=" << u;
+    EXPECT_LE(largestJump(0.4, 2.5, u), 1e-8) << "u=" << u;
   }
-  EXPECT_GT(signFlips(1, 1, 0.6), 0);  // at u > 1/2 the corner (r_a, r_b) is outside: 1 − 2u < 0
-  // The zero set meets min's at the box corners (r_a, 0) and (0, r_b).
+  // The zero set meets the faces at the box corners (r_a, 0) and (0, r_b), and is the face b = 0
+  // beyond a = r_a.
   const BlendOp<double> op = Op(NodeOp::LimingIntersection, 1.5, 0.5, 0.3);
   EXPECT_EQ(Value(op, 1.5, 0), 0);
   EXPECT_EQ(Value(op, 0, 0.5), 0);
+  EXPECT_EQ(Value(op, 4.0, 0), 0);
+  EXPECT_GT(Value(op, 4.0, 1e-6), 0);
+  EXPECT_LT(Value(op, 4.0, -1e-6), 0);
   EXPECT_EQ(Value(Op(NodeOp::LimingUnion, 1.5, 0.5, 0.3), -1.5, 0), 0);
 }
 
@@ -660,10 +666,8 @@ TEST(Blend, DecidedAtHandPickedRanges) {
             Side::First);
   EXPECT_EQ(BlendDecided(Op(N::RicciUnion, 400), Interval<double>{10, 11}, low), Side::First);
   EXPECT_EQ(BlendDecided(Op(N::RicciUnion, 1), Interval<double>{10, 11}, low), Side::Both);
+  // The continuous Liming blend equals neither operand anywhere: never decided.
   EXPECT_EQ(BlendDecided(Op(N::LimingIntersection, 1, 1, 0.3), high, Interval<double>{4, 5}),
-            Side::First);
-  EXPECT_EQ(BlendDecided(Op(N::LimingIntersection, 1, 1, 0.3), Interval<double>{0.2, 0.3},
-                         Interval<double>{0.5, 0.6}),
             Side::Both);  // inside the box
   EXPECT_EQ(BlendDecided(Op(N::RUnion, 1), high, low), Side::Both);  // not bit for bit the max
   EXPECT_EQ(BlendDecided(Op(N::Union), Interval<double>{0, 1, true}, Interval<double>{-3, -2}),
@@ -701,7 +705,6 @@ TEST(Blend, DecidedSidesAreBitExact) {
     const bool canDecide =
         kind == NodeOp::Union || kind == NodeOp::Intersection || kind == NodeOp::Subtraction ||
         kind == NodeOp::Morph || kind == NodeOp::RicciUnion || kind == NodeOp::RicciIntersection ||
-        kind == NodeOp::LimingUnion || kind == NodeOp::LimingIntersection ||
         kind == NodeOp::SmoothUnion || kind == NodeOp::SmoothIntersection;
     if (canDecide) {
       EXPECT_GT(decided, 500) << Name(kind);
@@ -731,8 +734,11 @@ TEST(Blend, ReachAtHandDerivedValues) {
   EXPECT_NEAR(ReachOf(Op(N::SuperellipticUnion, 2, 3, 2), 0.5).cb, 1.5, tol);
   EXPECT_FALSE(ReachOf(Op(N::SuperellipticUnion, 2, 3, 2), 1).bounded);
   EXPECT_NEAR(ReachOf(Op(N::SuperellipticIntersection, 1, 1, 2), 3).ca, 1, tol);  // √4 − 1
+  // Liming union: r_a, r_b while c < 1 − 2u; intersection: r·(c + 1 − u).
   EXPECT_NEAR(ReachOf(Op(N::LimingUnion, 0.3, 0.05, 0.2), 0.1).ca, 0.3, tol);
-  EXPECT_NEAR(ReachOf(Op(N::LimingUnion, 0.3, 0.05, 0.2), 0.1).cb, 0.1, tol);
+  EXPECT_NEAR(ReachOf(Op(N::LimingUnion, 0.3, 0.05, 0.2), 0.1).cb, 0.05, tol);
+  EXPECT_FALSE(ReachOf(Op(N::LimingUnion, 0.3, 0.05, 0.2), 0.6).bounded);
+  EXPECT_NEAR(ReachOf(Op(N::LimingIntersection, 0.3, 0.05, 0.2), 0.1).ca, 0.27, tol);
   EXPECT_NEAR(ReachOf(Op(N::SmoothUnion, 0.6), 0.1).ca, 0.2, tol);
   EXPECT_EQ(ReachOf(Op(N::Subtraction), 0.5).combine, N::Leaf);
   EXPECT_FALSE(ReachOf(Op(N::Negate), 0.5).bounded);
@@ -750,7 +756,9 @@ TEST(Blend, ReachContainsEveryPointOfTheOffsetSolid) {
       for (double c : {0.0, 0.05, 0.5, 1.0, 3.0}) {
         const BlendReach reach = ReachOf(op, c);
         if (!reach.bounded) {
-          EXPECT_TRUE(kind == NodeOp::SuperellipticUnion && c >= 1) << Name(kind);
+          EXPECT_TRUE((kind == NodeOp::SuperellipticUnion && c >= 1) ||
+                      (kind == NodeOp::LimingUnion && c >= 1 - 2 * op.p[2]))
+              << Name(kind);
           continue;
         }
         const double span = 4 * std::max({1.0, reach.ca, reach.cb});
@@ -790,7 +798,8 @@ TEST(Blend, ReachContainsEveryPointOfTheOffsetSolid) {
       }
     }
     EXPECT_EQ(wrong, 0) << Name(kind);
-    EXPECT_GT(checked, 100000) << Name(kind);
+    // Offsets c >= 1 leave the superelliptic and (for c >= 1 − 2u) the Liming union unbounded.
+    EXPECT_GT(checked, 80000) << Name(kind);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "core/affine.h"
 #include "core/bounds.h"
 #include "core/shapes.h"
 
@@ -110,6 +111,24 @@ TEST(Bounds, KindsOfQuadricSets) {
   Quadric<double> empty = SphereQuadric({0, 0, 0}, 1);
   empty.c[k0] = -1;  // -|p|² - 1 < 0 everywhere
   EXPECT_EQ(BoundsOfQuadricSet(empty).kind, QuadricSetKind::Empty);
+}
+
+TEST(Bounds, RotatedSlabsAndCylindersStayUnbounded) {
+  // Rotation leaves rounding-size minors in a rank-deficient A; their sign must not make a slab
+  // or a cylinder look bounded.
+  Quadric<double> slab;  // 1 − y² >= 0
+  slab.c[kYY] = -1;
+  slab.c[k0] = 1;
+  const Affine worldFromObject = AffineFromTrs({0.3, -0.2, 0.1}, {30, 40, 0}, Vec3<double>(1.0));
+  EXPECT_EQ(BoundsOfQuadricSet(ToWorld(slab, worldFromObject)).kind, QuadricSetKind::Unbounded);
+  const Quadric<double> cylinder = CylinderQuadric({0, 0, 0}, {0, 0, 1}, 1);
+  for (const Vec3<double> angles : {Vec3<double>(30, 40, 0), Vec3<double>(17, -63, 81)}) {
+    const Affine a = AffineFromTrs({1, 2, 3}, angles, Vec3<double>(1.0));
+    EXPECT_EQ(BoundsOfQuadricSet(ToWorld(cylinder, a)).kind, QuadricSetKind::Unbounded);
+    // A rotated ellipsoid stays bounded.
+    EXPECT_EQ(BoundsOfQuadricSet(ToWorld(EllipsoidQuadric({0, 0, 0}, {1, 0.1, 3}), a)).kind,
+              QuadricSetKind::Bounded);
+  }
 }
 
 TEST(Bounds, PositivePerturbationsExtendTheBoxNegativeOnesDoNot) {

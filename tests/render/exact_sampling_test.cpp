@@ -24,8 +24,9 @@ struct Sampled {
 
 double Value(const FreeFormView<double>& ff, Vec3<double> p) { return FreeFormValue(ff, p); }
 double Value(const MorphView<double>& m, Vec3<double> p) { return MorphValue(m, p); }
+double Value(const TreeView<double>& t, Vec3<double> p) { return TreeValue(t, p); }
 
-// Free forms and morphs alike: sample inside the object's box.
+// Free forms, morphs and trees alike: sample inside the object's box.
 template <class Object> Sampled SampleObject(const Object& object, const Ray<double>& ray) {
   Sampled s;
   double t0 = 0, t1 = Infinity<double>();
@@ -75,6 +76,8 @@ TEST(ExactAgainstSampling, NoPixelWhereSamplingFindsASurfaceThatExactMisses) {
         };
         for (int k = 0; k < view.objectCount; ++k) compare(view.objects[k], k);
         for (int k = 0; k < view.morphCount; ++k) compare(view.morphs[k], view.objectCount + k);
+        for (int k = 0; k < view.treeCount; ++k)
+          compare(view.trees[k], view.objectCount + view.morphCount + k);
       }
     }
     std::printf("%s: %d rays compared, %d found only by exact\n", clip.c_str(), compared,

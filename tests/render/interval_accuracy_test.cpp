@@ -12,6 +12,24 @@
 namespace fm {
 namespace {
 
+// The largest ratio of a ray's span inside an object's box to the depth of its hit: at most the
+// box's diagonal over the camera's distance to the box.
+double SpanOverDepth(const SceneData& scene) {
+  double worst = 0;
+  auto include = [&](const Box<double>& b) {
+    const Vec3<double> c = scene.camera.position;
+    const Vec3<double> nearest = glm::clamp(c, b.lo, b.hi);
+    worst = std::max(worst, glm::length(b.hi - b.lo) / glm::length(nearest - c));
+  };
+  for (const FreeFormData& o : scene.objects) include(o.bounds);
+  for (const MorphData& m : scene.morphs) {
+    include(m.from.bounds);
+    include(m.to.bounds);
+  }
+  for (const TreeData& t : scene.trees) include(t.bounds);
+  return worst;
+}
+
 TEST(IntervalAccuracy, NeverMissesAnExactHitAndStaysWithinItsTolerance) {
   for (const test::ClipFrame& cf : test::ClipSampleFrames()) {
     RenderSettings s;
@@ -36,9 +54,12 @@ TEST(IntervalAccuracy, NeverMissesAnExactHitAndStaysWithinItsTolerance) {
     }
     std::printf("%s: %zu hits, %zu extra, max relative depth error %.3g\n", cf.Name().c_str(),
                 hits, extra, maxError);
-    // The span inside a clip's boxes is under twice the depth, and the reported midpoint is
-    // within half the tolerance of the segment that holds the crossing: 1e-5 of the depth.
-    EXPECT_LE(maxError, 1e-5) << cf.Name();
+    // The reported midpoint is within half the tolerance times the span of the crossing, plus
+    // the float depth buffer's rounding. A blend combines its operands' bounds without their
+    // correlation, so on a tree the first segment that may hold a crossing can lie a few segments
+    // before it (METHODS.md, `interval`).
+    const double looseness = cf.scene.trees.empty() ? 1 : 4;
+    EXPECT_LE(maxError, looseness * 0.5e-5 * SpanOverDepth(cf.scene) + 1e-6) << cf.Name();
     EXPECT_LE(extra, exact.depth.size() / 1000) << cf.Name();
   }
 }
