@@ -6,9 +6,9 @@
 #include <thread>
 #include <vector>
 
+#include "core/cell_scene.h"
 #include "core/error.h"
 #include "core/render_pixel.h"
-#include "core/prune.h"
 
 namespace fm {
 namespace {
@@ -19,116 +19,58 @@ struct Tiling {
   int Count() const { return columns * rows; }
 };
 
-// Pruning regions are fixed squares of the image, not the tiles threads take: what a pixel
-// evaluates then depends on its position alone, never on the tile size. Cells prune, subcells
-// refine the test of which objects their rays can meet.
-constexpr int kCellSize = 32;
-constexpr int kSubcellSize = 8;
-
 PixelRect Intersection(PixelRect a, PixelRect b) {
   return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
 }
 
 bool Empty(PixelRect r) { return r.x0 >= r.x1 || r.y0 >= r.y1; }
 
-// The scene as one cell's rays see it (core/prune.h), and per subcell the objects those rays can
-// meet. Storage is per worker and sized once, so pruning allocates nothing per cell.
+// The storage core/cell_scene.h prunes into, for one cell and one subcell at a time. It is per
+// worker and sized once, so pruning allocates nothing per cell.
 template <class T> class CellScene {
  public:
-  explicit CellScene(const FlatScene<T>& flat) : flat_(flat) {
+  explicit CellScene(const FlatScene<T>& flat) {
     const SceneView<T>& v = flat.View();
-    perturbations_.resize(flat.PerturbationCount());
-    objects_.resize(std::size_t(v.objectCount));
-    morphs_.resize(std::size_t(v.morphCount));
-    trees_.resize(std::size_t(v.treeCount));
-    std::size_t nodes = 0, leaves = 0;
-    for (int k = 0; k < v.treeCount; ++k) {
-      nodes += std::size_t(v.trees[k].nodeCount);
-      leaves += std::size_t(v.trees[k].leafCount);
+    const CellCapacity c = CapacityOf(v);
+    // FlatScene appends every perturbation in view order, so the first view that has any
+    // starts the array that SupportOf indexes.
+    const Perturbation<T>* first = nullptr;
+    auto find = [&](const FreeFormView<T>& ff) {
+      if (!first && ff.perturbationCount) first = ff.perturbations;
+    };
+    for (int k = 0; k < v.objectCount; ++k) find(v.objects[k]);
+    for (int k = 0; k < v.morphCount; ++k) {
+      find(v.morphs[k].from);
+      find(v.morphs[k].to);
     }
-    treeNodes_.resize(nodes);
-    treeLeaves_.resize(leaves);
+    for (int k = 0; k < v.treeCount; ++k)
+      for (int i = 0; i < v.trees[k].leafCount; ++i) find(v.trees[k].leaves[i]);
+    input_ = {v, first, first ? &flat.SupportOf(first) : nullptr, nullptr};
     for (int k = 0; k < v.treeCount; ++k)
       for (int i = 0; i < v.trees[k].leafCount; ++i)
-        leafSupports_.push_back(Supports(v.trees[k].leaves[i]));
+        leafSupports_.push_back(SupportsOf(input_, v.trees[k].leaves[i]));
+    input_.leafSupports = leafSupports_.data();
+    perturbations_.resize(std::size_t(c.perturbations));
+    objects_.resize(std::size_t(c.objects));
+    morphs_.resize(std::size_t(c.morphs));
+    trees_.resize(std::size_t(c.trees));
+    treeNodes_.resize(std::size_t(c.treeNodes));
+    treeLeaves_.resize(std::size_t(c.treeLeaves));
     subObjects_.resize(objects_.size());
     subMorphs_.resize(morphs_.size());
     subTrees_.resize(trees_.size());
+    cell_ = {perturbations_.data(), objects_.data(), morphs_.data(),
+             trees_.data(),         treeNodes_.data(), treeLeaves_.data()};
+    sub_ = {subObjects_.data(), subMorphs_.data(), subTrees_.data()};
   }
 
-  void Prune(PixelRect cell) {
-    const SceneView<T>& v = flat_.View();
-    const CameraView<T>& cam = v.camera;
-    int used = 0;
-    auto freeForm = [&](const FreeFormView<T>& ff, const Box<T>& slab) {
-      const FreeFormView<T> r =
-          PruneFreeForm(ff, Supports(ff), cam, cell, slab, perturbations_.data() + used);
-      used += r.perturbationCount;
-      return r;
-    };
-    for (int k = 0; k < v.objectCount; ++k) {
-      Pruned<FreeFormView<T>>& o = objects_[std::size_t(k)];
-      o.slabs = SlabsOf(cam, v.objects[k].bounds, cell);
-      o.present = o.slabs.count > 0;
-      if (!o.present) continue;
-      o.view = freeForm(v.objects[k], o.slabs.whole);
-      o.present = MayMeet(o.view, o.slabs);
-    }
-    for (int k = 0; k < v.morphCount; ++k) {
-      Pruned<MorphView<T>>& o = morphs_[std::size_t(k)];
-      o.slabs = SlabsOf(cam, v.morphs[k].bounds, cell);
-      o.present = o.slabs.count > 0;
-      if (!o.present) continue;
-      o.view = v.morphs[k];
-      o.view.from = freeForm(o.view.from, o.slabs.whole);
-      o.view.to = freeForm(o.view.to, o.slabs.whole);
-      o.present = MayMeet(o.view, o.slabs);
-    }
-    std::size_t nodes = 0, leaves = 0;
-    for (int k = 0; k < v.treeCount; ++k) {
-      const TreeView<T>& t = v.trees[k];
-      Pruned<TreeView<T>>& o = trees_[std::size_t(k)];
-      o.slabs = SlabsOf(cam, t.bounds, cell);
-      o.present = o.slabs.count > 0;
-      if (o.present) {
-        o.view = PruneTree(t, leafSupports_.data() + leaves, cam, cell, o.slabs.whole,
-                           treeNodes_.data() + nodes, treeLeaves_.data() + leaves,
-                           perturbations_.data(), used);
-        o.present = MayMeet(o.view, o.slabs);
-      }
-      nodes += std::size_t(t.nodeCount);
-      leaves += std::size_t(t.leafCount);
-    }
-  }
+  void Prune(PixelRect cell) { PruneCell(input_, cell, cell_); }
 
   // The cell's scene restricted to the objects the subcell's rays may meet, in scene order.
   const SceneView<T>& Subcell(PixelRect sub) {
-    view_ = flat_.View();
-    const CameraView<T>& cam = view_.camera;
-    kept_ = 0;
-    auto select = [&](auto& pruned, auto& out, auto bounds, auto perturbationCount) {
-      int count = 0;
-      for (auto& o : pruned) {
-        if (!o.present || !MayMeet(o.view, SlabsOf(cam, bounds(o.view), sub))) continue;
-        out[std::size_t(count++)] = o.view;
-        kept_ += perturbationCount(o.view);
-      }
-      return count;
-    };
-    auto boundsOf = [](const auto& view) { return view.bounds; };
-    view_.objectCount = select(objects_, subObjects_, boundsOf,
-                               [](const FreeFormView<T>& f) { return f.perturbationCount; });
-    view_.morphCount = select(morphs_, subMorphs_, boundsOf, [](const MorphView<T>& m) {
-      return m.from.perturbationCount + m.to.perturbationCount;
-    });
-    view_.treeCount = select(trees_, subTrees_, boundsOf, [](const TreeView<T>& t) {
-      int n = 0;
-      for (int i = 0; i < t.leafCount; ++i) n += t.leaves[i].perturbationCount;
-      return n;
-    });
-    view_.objects = subObjects_.data();
-    view_.morphs = subMorphs_.data();
-    view_.trees = subTrees_.data();
+    int kept = 0;
+    view_ = SelectSubcell(input_, cell_, sub, sub_, kept);
+    kept_ = std::size_t(kept);
     return view_;
   }
 
@@ -136,27 +78,19 @@ template <class T> class CellScene {
   std::size_t Kept() const { return kept_; }
 
  private:
-  template <class View> struct Pruned {
-    View view;
-    CellSlabs<T> slabs;
-    bool present = false;
-  };
-
-  const Box<T>* Supports(const FreeFormView<T>& ff) const {
-    return ff.perturbationCount ? &flat_.SupportOf(ff.perturbations) : nullptr;
-  }
-
-  const FlatScene<T>& flat_;
+  PruneInput<T> input_;
+  std::vector<const Box<T>*> leafSupports_;  // per tree leaf: its perturbations' supports
   std::vector<Perturbation<T>> perturbations_;
-  std::vector<Pruned<FreeFormView<T>>> objects_;
-  std::vector<Pruned<MorphView<T>>> morphs_;
-  std::vector<Pruned<TreeView<T>>> trees_;
+  std::vector<PrunedObject<FreeFormView<T>, T>> objects_;
+  std::vector<PrunedObject<MorphView<T>, T>> morphs_;
+  std::vector<PrunedObject<TreeView<T>, T>> trees_;
   std::vector<TreeNode<T>> treeNodes_;
   std::vector<FreeFormView<T>> treeLeaves_;
-  std::vector<const Box<T>*> leafSupports_;  // per tree leaf: its perturbations' supports
   std::vector<FreeFormView<T>> subObjects_;
   std::vector<MorphView<T>> subMorphs_;
   std::vector<TreeView<T>> subTrees_;
+  CellStore<T> cell_;
+  SubcellStore<T> sub_;
   SceneView<T> view_;
   std::size_t kept_ = 0;
 };
