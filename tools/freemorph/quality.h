@@ -14,9 +14,18 @@ struct QualityPreset {
   IntervalSettings interval;  // used when method is Interval
 };
 
-// Chosen from `freemorph tradeoff` (docs/PERFORMANCE.md, "Speed–accuracy trade"): PENDING.
+// Chosen from `freemorph tradeoff` on clips/ellipsoid_32_perturbations.yaml and clips/default.yaml
+// at 480x270 on 2 threads (docs/PERFORMANCE.md, "Speed–accuracy trade", 2026-12-15):
+// - draft: march, float, 32 steps, 8 bisections. On default.yaml's Pareto front at 0.88x the time
+//   of exact float (21.4 ms against 24.2), with 0.01-0.02% of the pixels wrong on both clips.
+//   16 steps save 5% more and miss three times as many pixels.
+// - default: exact, float. On both fronts: no pixel wrong, mean depth error 1e-6 of the mean
+//   depth, normals within 0.16 degrees, 0.81x the time of exact double.
+// - exact: exact, double: the reference.
+// No preset uses interval: on these piecewise polynomial scenes it took 2.2 to 5.3 times as long
+// as exact double, and exact float beat it in time at every tolerance.
 inline constexpr std::array<QualityPreset, 3> kQualityPresets = {{
-    {"draft", Method::March, Precision::Float, {64, 8}, {}},
+    {"draft", Method::March, Precision::Float, {32, 8}, {}},
     {"default", Method::Exact, Precision::Float, {}, {}},
     {"exact", Method::Exact, Precision::Double, {}, {}},
 }};
