@@ -54,4 +54,27 @@ template <class T> FM_CPU_GPU inline Ray<T> CameraRay(const CameraView<T>& cam, 
   return {cam.position, glm::normalize(d)};
 }
 
+// CameraRay's inverse: the continuous pixel coordinates (i, j) whose ray passes through p, pixel
+// centres at half-integers minus ½ (the centre of pixel (i, j) maps to (i, j)). False for a point
+// behind a perspective camera.
+template <class T>
+FM_CPU_GPU inline bool ProjectToPixel(const CameraView<T>& cam, Vec3<T> p, T& i, T& j) {
+  const T w = T(cam.width), h = T(cam.height);
+  const Vec3<T> v = p - cam.position;
+  T u, s;  // the camera's u and v of the point
+  if (cam.orthographic) {
+    u = glm::dot(v, cam.right) / cam.halfHeight;
+    s = glm::dot(v, cam.up) / cam.halfHeight;
+  } else {
+    const T z = glm::dot(v, cam.forward);
+    if (!(z > T(0))) return false;
+    u = glm::dot(v, cam.right) / (z * cam.tanHalfFovY);
+    s = glm::dot(v, cam.up) / (z * cam.tanHalfFovY);
+  }
+  // u = (2(i+½)/W − 1)·(W/H), v = 1 − 2(j+½)/H, solved for the pixel coordinates.
+  i = (u * (h / w) + T(1)) * T(0.5) * w - T(0.5);
+  j = (T(1) - s) * T(0.5) * h - T(0.5);
+  return true;
+}
+
 }  // namespace fm

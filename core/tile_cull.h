@@ -19,26 +19,13 @@ template <class T>
 FM_CPU_GPU inline bool BoxMayCoverPixels(const CameraView<T>& cam, const Box<T>& box,
                                          PixelRect rect) {
   if (box.Empty()) return false;
-  const T w = T(cam.width), h = T(cam.height);
   T iLo = Infinity<T>(), iHi = -Infinity<T>(), jLo = Infinity<T>(), jHi = -Infinity<T>();
   for (int corner = 0; corner < 8; ++corner) {
     const Vec3<T> p((corner & 1) ? box.hi.x : box.lo.x, (corner & 2) ? box.hi.y : box.lo.y,
                     (corner & 4) ? box.hi.z : box.lo.z);
     if (!(IsFinite(p.x) && IsFinite(p.y) && IsFinite(p.z))) return true;
-    const Vec3<T> v = p - cam.position;
-    T u, s;  // the camera's u and v of the point (CameraRay's inverse)
-    if (cam.orthographic) {
-      u = glm::dot(v, cam.right) / cam.halfHeight;
-      s = glm::dot(v, cam.up) / cam.halfHeight;
-    } else {
-      const T z = glm::dot(v, cam.forward);
-      if (!(z > T(0))) return true;
-      u = glm::dot(v, cam.right) / (z * cam.tanHalfFovY);
-      s = glm::dot(v, cam.up) / (z * cam.tanHalfFovY);
-    }
-    // u = (2(i+½)/W − 1)·(W/H), v = 1 − 2(j+½)/H, solved for the pixel coordinates.
-    const T i = (u * (h / w) + T(1)) * T(0.5) * w - T(0.5);
-    const T j = (T(1) - s) * T(0.5) * h - T(0.5);
+    T i, j;
+    if (!ProjectToPixel(cam, p, i, j)) return true;
     iLo = Min(iLo, i);
     iHi = Max(iHi, i);
     jLo = Min(jLo, j);

@@ -37,3 +37,30 @@ TEST(Camera, RightHandedBasis) {
 
 }  // namespace
 }  // namespace fm
+
+namespace fm {
+namespace {
+
+TEST(Camera, ProjectToPixelInvertsCameraRay) {
+  for (bool ortho : {false, true}) {
+    const CameraView<double> cam =
+        MakeCamera({1, 2, 6}, {0.2, 0, -0.5}, {0, 1, 0}, ortho, 45.0, 3.0, 97, 61);
+    for (int j = 0; j < 61; j += 6) {
+      for (int i = 0; i < 97; i += 8) {
+        const Ray<double> r = CameraRay(cam, i, j);
+        for (double t : {0.5, 3.0, 11.0}) {
+          double pi = -1, pj = -1;
+          ASSERT_TRUE(ProjectToPixel(cam, r.origin + t * r.direction, pi, pj));
+          EXPECT_NEAR(pi, i, 1e-9);
+          EXPECT_NEAR(pj, j, 1e-9);
+        }
+      }
+    }
+  }
+  const CameraView<double> cam = MakeCamera({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, false, 40, 2, 64, 48);
+  double i, j;
+  EXPECT_FALSE(ProjectToPixel(cam, {0, 0, 6}, i, j));  // behind the camera
+}
+
+}  // namespace
+}  // namespace fm
