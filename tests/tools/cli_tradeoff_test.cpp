@@ -1,11 +1,15 @@
 // freemorph tradeoff end to end on a bundled clip at 32x18, and the exit statuses of the new
 // flags (--quality, --tolerance, --method interval) on the built command.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "tests/tools/cli_runner.h"
@@ -91,8 +95,8 @@ TEST_F(CliTradeoff, TinyRunWritesEveryRowTheTableAndThePlot) {
     else
       EXPECT_EQ(c[4], "") << line;
     for (int i = 5; i <= 11; ++i) EXPECT_GE(Number(c[std::size_t(i)]), 0.0) << i << ": " << line;
-    EXPECT_GT(Number(c[5]), 0.0) << line;    // ms per frame
-    EXPECT_LE(Number(c[6]), 1.0) << line;    // a share
+    EXPECT_GT(Number(c[5]), 0.0) << line;     // ms per frame
+    EXPECT_LE(Number(c[6]), 1.0) << line;     // a share
     EXPECT_LE(Number(c[10]), 180.0) << line;  // an angle
     EXPECT_TRUE(c[12] == "0" || c[12] == "1") << line;
     front += c[12] == "1";
@@ -128,6 +132,25 @@ TEST_F(CliTradeoff, FailuresHaveRendersStatusesAndWriteNothing) {
   EXPECT_EQ(out.code, 4);
   EXPECT_TRUE(Contains(out.err, "blocked/res/tradeoff.csv")) << out.err;
   EXPECT_EQ(WorkNames(), (Names{"bad.yaml", "blocked", "good.yaml"}));
+}
+
+TEST_F(CliTradeoff, InterruptCancelsWithStatus130AndWritesNothing) {
+  const pid_t pid = Spawn({"tradeoff", Work("good.yaml").string(), "-q", "--size", "2000x1500",
+                           "--threads", "1", "--repeat", "1000", "--out", Work("res").string()});
+  ASSERT_FALSE(HasFailure()) << "the command did not start";
+  // The three files are claimed before the first render.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while ((!std::filesystem::is_directory(Work("res")) || WorkNames("res").size() < 3) &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_EQ(WorkNames("res").size(), 3u) << "no temporary files appeared";
+  kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(ReadText(dir / "stderr"), "freemorph: cancelled\n");
+  EXPECT_EQ(WorkNames("res"), Names{});
 }
 
 TEST_F(CliTradeoff, DefaultOutputIsTheWorkingDirectory) {
