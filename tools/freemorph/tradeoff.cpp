@@ -13,12 +13,6 @@ namespace {
 
 constexpr std::array<Precision, 2> kPrecisions = {Precision::Double, Precision::Float};
 
-std::string Format(const char* format, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, x);
-  return buf;
-}
-
 // The cells both tables share, in the CSV's column order, the pareto column left out.
 std::vector<std::string> Cells(const TradeoffRow& row, const char* timeFormat,
                                const char* errorFormat) {
@@ -29,14 +23,14 @@ std::vector<std::string> Cells(const TradeoffRow& row, const char* timeFormat,
           PrecisionName(s.precision),
           march ? std::to_string(s.march.steps) : "",
           march ? std::to_string(s.march.bisections) : "",
-          interval ? Format("%g", s.interval.tolerance) : "",
-          Format(timeFormat, row.msPerFrame),
-          Format(errorFormat, a.wrongPixelShare),
-          Format(errorFormat, a.depthErrMax),
-          Format(errorFormat, a.depthErrP99),
-          Format(errorFormat, a.depthErrMean),
-          Format(errorFormat, a.normalErrMaxDeg),
-          Format(errorFormat, row.error)};
+          interval ? FormatNumber("%g", s.interval.tolerance) : "",
+          FormatNumber(timeFormat, row.msPerFrame),
+          FormatNumber(errorFormat, a.wrongPixelShare),
+          FormatNumber(errorFormat, a.depthErrMax),
+          FormatNumber(errorFormat, a.depthErrP99),
+          FormatNumber(errorFormat, a.depthErrMean),
+          FormatNumber(errorFormat, a.normalErrMaxDeg),
+          FormatNumber(errorFormat, row.error)};
 }
 
 const std::array<const char*, 13> kColumns = {"method",
@@ -54,6 +48,12 @@ const std::array<const char*, 13> kColumns = {"method",
                                               "pareto"};
 
 }  // namespace
+
+std::string FormatNumber(const char* format, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, x);
+  return buf;
+}
 
 bool TradeoffSetting::operator==(const TradeoffSetting& other) const {
   if (method != other.method || precision != other.precision) return false;
@@ -233,7 +233,7 @@ std::string SettingText(const TradeoffSetting& s) {
   }
   if (s.method == Method::Interval) {
     text += " tolerance ";
-    text += Format("%g", s.interval.tolerance);
+    text += FormatNumber("%g", s.interval.tolerance);
   }
   return text;
 }

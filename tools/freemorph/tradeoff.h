@@ -94,6 +94,9 @@ std::string TradeoffCsv(const std::vector<TradeoffRow>& rows);
 // `caption` (markdown), then a table of the same columns with the Pareto front's rows marked.
 std::string TradeoffMarkdown(const std::vector<TradeoffRow>& rows, const std::string& caption);
 
+// `x` in a printf format of one double ("%.3g"), as the tables write numbers.
+std::string FormatNumber(const char* format, double x);
+
 // "march float 64 steps 8 bisections", "interval double tolerance 1e-05", "exact double".
 std::string SettingText(const TradeoffSetting& setting);
 

@@ -2,7 +2,6 @@
 // reference render, written as a CSV, a markdown table and a plot.
 #include <cerrno>
 #include <chrono>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -30,12 +29,6 @@ void WriteText(const AtomicFile& file, const std::string& text) {
   out << text;
   out.flush();
   if (!out) throw IoError(file.Target().string(), std::strerror(errno));
-}
-
-std::string Short(const char* format, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, x);
-  return buf;
 }
 
 }  // namespace
@@ -96,8 +89,8 @@ void RunTradeoff(const std::string& scenePath, const TradeoffOptions& options,
     points.push_back({row.msPerFrame, row.error});
     if (!options.quiet)
       run.err << "[" << rows.size() << "/" << sweep.size() << "] " << SettingText(setting) << ": "
-              << Short("%.2f", row.msPerFrame) << " ms/frame, error " << Short("%.3g", row.error)
-              << "\n"
+              << FormatNumber("%.2f", row.msPerFrame) << " ms/frame, error "
+              << FormatNumber("%.3g", row.error) << "\n"
               << std::flush;
   }
   const std::vector<bool> front = ParetoFront(points);
@@ -112,7 +105,7 @@ void RunTradeoff(const std::string& scenePath, const TradeoffOptions& options,
       size + ", " + std::to_string(threads) + (threads == 1 ? " thread" : " threads") +
       ", the median of " + std::to_string(options.repeat) + " timed renders per setting. " +
       "Reference: " + SettingText(referenceSetting) +
-      ". error = wrong_pixel_share + depth_err_mean / " + Short("%.4g", meanDepth) +
+      ". error = wrong_pixel_share + depth_err_mean / " + FormatNumber("%.4g", meanDepth) +
       " (the reference's mean hit depth); **yes**: on the Pareto front, where no other setting "
       "is both faster and more accurate.";
   WriteText(csvFile, TradeoffCsv(rows));
