@@ -152,6 +152,8 @@ std::string RenderHelp() {
          RenderSettingsHelp() + SizeHelp("image size instead of the scene's") +
          "      --md5           print \"md5 HEX\" for each frame: the MD5 of the 8-bit sRGB RGB\n"
          "                      frame, rows top to bottom\n"
+         "      --labels        draw each object's name under it, in capitals (the beauty only;\n"
+         "                      hashes and videos see the labelled frame)\n"
          "  -q, --quiet         print no \"wrote\" lines and no progress\n"
          "  -h, --help          this text\n"
          "\n"
@@ -590,6 +592,9 @@ void ParseRender(ArgReader& reader, Invocation& inv) {
               } else if (flag == "--skip-existing") {
                 reader.NoValue(flag);
                 opt.skipExisting = true;
+              } else if (flag == "--labels") {
+                reader.NoValue(flag);
+                opt.labels = true;
               } else if (!renderFlags.Parse(flag, reader) &&
                          !ParseVideoSetting(flag, reader, opt.video)) {
                 return false;

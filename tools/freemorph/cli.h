@@ -51,6 +51,7 @@ struct RenderOptions {
   bool md5 = false;
   bool quiet = false;
   bool skipExisting = false;
+  bool labels = false;  // object names drawn on the beauty (tools/freemorph/labels.h)
 };
 
 struct EncodeOptions {

@@ -9,6 +9,7 @@
 #include "tools/freemorph/clip_frames.h"
 #include "tools/freemorph/commands.h"
 #include "tools/freemorph/frame_pipeline.h"
+#include "tools/freemorph/labels.h"
 #include "tools/io/atomic_file.h"
 #include "tools/io/frame_hash.h"
 #include "tools/io/frame_pattern.h"
@@ -161,8 +162,9 @@ void RunRender(const std::string& clipPath, const RenderOptions& options, const 
           RenderControl control;
           control.cancel = &stop;
           if (tiles) control.progress = [&](int done, int all) { tiles->Show(done, all); };
-          item.buffers =
-              RenderFrame(clip.SceneAt(double(item.plan.frame)), options.settings, control);
+          const SceneData scene = clip.SceneAt(double(item.plan.frame));
+          item.buffers = RenderFrame(scene, options.settings, control);
+          if (options.labels) DrawObjectLabels(scene, *item.buffers);
         }
         return item;
       };
