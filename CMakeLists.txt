@@ -71,9 +71,7 @@ message(STATUS "freemorph: CUDA backend ${FM_HAVE_CUDA}")
 add_subdirectory(core)
 add_subdirectory(anim)
 add_subdirectory(render_cpu)
-if(FM_HAVE_CUDA)
-  add_subdirectory(render_cuda)
-endif()
+add_subdirectory(render_cuda)  # without CUDA, a stub that answers NoDevice
 add_subdirectory(tools)
 
 if(FM_BUILD_TESTS)

@@ -1,2 +1,6 @@
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE fm_anim fm_render_cpu)
+if(TARGET fm_render_cuda AND FM_HAVE_CUDA)
+  add_executable(gpu_bench gpu_bench.cpp)
+  target_link_libraries(gpu_bench PRIVATE fm_anim fm_render_cpu fm_render_cuda)
+endif()

@@ -48,6 +48,27 @@ class ValueError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+// A CUDA runtime call failed; the message names the launcher's file and line and CUDA's reason.
+class CudaError : public std::runtime_error {
+ public:
+  CudaError(std::string file, int line, const std::string& message)
+      : std::runtime_error(file + ":" + std::to_string(line) + ": CUDA: " + message),
+        file_(std::move(file)),
+        line_(line) {}
+  const std::string& File() const { return file_; }
+  int Line() const { return line_; }
+
+ private:
+  std::string file_;
+  int line_;
+};
+
+// No CUDA device can render: a build without the CUDA backend, no driver, or no GPU.
+class NoDevice : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // The caller asked a render to stop.
 class Cancelled : public std::runtime_error {
  public:
