@@ -129,8 +129,8 @@ template <class T> struct RayRestriction {
   // Whether F' may be >= 0 at t: false is a proof that it is not.
   FM_CPU_GPU bool MayBeInside(T t) const { return base(t) >= T(0) && (*this)(t) >= T(0); }
 
-  // Contains F'(t) for every t in [ta, tb].
-  FM_CPU_GPU Interval<T> Range(T ta, T tb) const {
+  // Contains F'(t) and its slope for every t in [ta, tb].
+  FM_CPU_GPU SegmentBound<T> Range(T ta, T tb) const {
     auto term = [&](int i, Quadratic<T>& q, T& f) {
       q = perturbation[i];
       f = factor[i];
@@ -167,8 +167,10 @@ template <class T> struct MorphRestriction {
 
   FM_CPU_GPU bool MayBeInside(T t) const { return (*this)(t) >= T(0); }
 
-  FM_CPU_GPU Interval<T> Range(T ta, T tb) const {
-    return (T(1) - s) * from.Range(ta, tb) + s * to.Range(ta, tb);
+  FM_CPU_GPU SegmentBound<T> Range(T ta, T tb) const {
+    const SegmentBound<T> a = from.Range(ta, tb), b = to.Range(ta, tb);
+    const T u = T(1) - s;
+    return {u * a.value + s * b.value, u * a.slope + s * b.slope, true};
   }
 };
 
@@ -243,27 +245,43 @@ template <class T> FM_CPU_GPU inline T ExactTreeTolerance() { return T(256) * Ep
 // provably holds no solid), one whose range is non-negative is entered at its start, any other
 // is halved until shorter than tolerance · (tMax − tMin), and then reported by its midpoint. No
 // segment that may hold a crossing is ever skipped; a reported hit may be a near miss within the
-// tolerance.
-template <class T, class RangeOn>
-FM_CPU_GPU inline bool FirstEntryInterval(const RangeOn& range, T tMin, T tMax, T tolerance,
-                                          T& tHit) {
+// tolerance. Where the bound knows the slope and it is positive throughout a segment, F rises
+// across it, so the segment holds a crossing exactly when F(b) >= 0, and only one: it is dropped
+// when F(b) < 0 and otherwise narrowed by point bisection, the same segments at a fraction of the
+// cost of bounding each.
+template <class T, class RangeOn, class ValueAt>
+FM_CPU_GPU inline bool FirstEntryInterval(const RangeOn& range, const ValueAt& value, T tMin,
+                                          T tMax, T tolerance, T& tHit) {
   const T minWidth = tolerance * (tMax - tMin);
   T los[kMaxBisectionDepth + 2], his[kMaxBisectionDepth + 2];
   int depth[kMaxBisectionDepth + 2];
-  int top = 0;
   los[0] = tMin;
   his[0] = tMax;
   depth[0] = 0;
-  top = 1;
+  int top = 1;
   while (top > 0) {
     --top;
-    const T a = los[top], b = his[top];
-    const int level = depth[top];
-    const Interval<T> f = range(a, b);
-    if (!f.maybeNaN && f.hi < T(0)) continue;
-    if (!f.maybeNaN && f.lo >= T(0)) {
+    T a = los[top], b = his[top];
+    int level = depth[top];
+    const SegmentBound<T> f = range(a, b);
+    const Interval<T>& v = f.value;
+    if (!v.maybeNaN && v.hi < T(0)) continue;
+    if (!v.maybeNaN && v.lo >= T(0)) {
       tHit = a;
       return true;
+    }
+    if (f.hasSlope && !f.slope.maybeNaN && f.slope.lo > T(0) && value(a) < T(0)) {
+      if (!(value(b) >= T(0))) continue;  // rising and still negative at b: no crossing
+      // The one crossing, by halving the segment as the bisection would have.
+      for (;;) {
+        const T m = T(0.5) * (a + b);
+        if (b - a <= minWidth || level >= kMaxBisectionDepth || !(m > a && m < b)) {
+          tHit = m;
+          return true;
+        }
+        (value(m) >= T(0) ? b : a) = m;
+        ++level;
+      }
     }
     const T m = T(0.5) * (a + b);
     if (b - a <= minWidth || level >= kMaxBisectionDepth || !(m > a && m < b)) {
@@ -301,7 +319,7 @@ FM_CPU_GPU inline bool FirstEntry(const Restriction& r, const TraceSettings& s, 
   switch (s.method) {
     case Method::March: return FirstEntryMarch(r, tMin, tMax, s.march, tHit);
     case Method::Interval:
-      return FirstEntryInterval([&](T a, T b) { return r.Range(a, b); }, tMin, tMax,
+      return FirstEntryInterval([&](T a, T b) { return r.Range(a, b); }, r, tMin, tMax,
                                 T(s.interval.tolerance), tHit);
     case Method::Exact: break;
   }
@@ -337,14 +355,14 @@ template <class T>
 FM_CPU_GPU inline bool Intersect(const TreeView<T>& tree, const TraceSettings& s, Vec3<T> o,
                                  Vec3<T> d, T tMin, T tMax, T& tHit) {
   if (!ClipRayToBox(tree.bounds, o, d, tMin, tMax)) return false;
-  if (s.method == Method::March) {
-    return FirstEntryMarch([&](T t) { return TreeValue(tree, o + t * d); }, tMin, tMax, s.march,
-                           tHit);
-  }
+  const auto value = [&](T t) { return TreeValue(tree, o + t * d); };
+  if (s.method == Method::March) return FirstEntryMarch(value, tMin, tMax, s.march, tHit);
   const T tolerance =
       s.method == Method::Interval ? T(s.interval.tolerance) : ExactTreeTolerance<T>();
-  return FirstEntryInterval([&](T a, T b) { return TreeSegmentRange(tree, o, d, a, b); }, tMin,
-                            tMax, tolerance, tHit);
+  auto range = [&](T a, T b) {
+    return SegmentBound<T>{TreeSegmentRange(tree, o, d, a, b), Interval<T>{}, false};
+  };
+  return FirstEntryInterval(range, value, tMin, tMax, tolerance, tHit);
 }
 
 }  // namespace fm

@@ -125,14 +125,21 @@ template <class T> FM_CPU_GPU inline Interval<T> Meet(Interval<T> a, Interval<T>
   return {Max(a.lo, b.lo), Min(a.hi, b.hi), a.maybeNaN || b.maybeNaN};
 }
 
+// Bounds of a function of t over a segment: its values and, where known, its slope.
+template <class T> struct SegmentBound {
+  Interval<T> value;
+  Interval<T> slope;
+  bool hasSlope;
+};
+
 // F(t) = B(t) + Σ f_i max(Q_i(t), 0)^k over [ta, tb], with B and the Q_i quadratics in t
 // (`term(i, q, f)` gives the i-th, false to skip it). Two bounds, intersected: the natural one,
 // each term's exact range summed, and the mean-value form F(m) + F'([ta, tb])·[ta − m, tb − m].
 // The first is tight on long segments; the second shrinks quadratically with the segment, so
 // near a simple crossing only the segments that hold it straddle zero.
 template <class T, class Term>
-FM_CPU_GPU inline Interval<T> FreeFormSegment(const Quadratic<T>& base, int count, const Term& term,
-                                              int degree, T ta, T tb) {
+FM_CPU_GPU inline SegmentBound<T> FreeFormSegment(const Quadratic<T>& base, int count,
+                                                  const Term& term, int degree, T ta, T tb) {
   const T m = T(0.5) * (ta + tb);
   auto slope = [&](const Quadratic<T>& q) {  // 2at + b over [ta, tb]
     return QuadraticRange(Quadratic<T>{T(0), T(2) * q.a, q.b}, ta, tb);
@@ -152,7 +159,7 @@ FM_CPU_GPU inline Interval<T> FreeFormSegment(const Quadratic<T>& base, int coun
     derivative = derivative + (f * T(degree)) * powerSlope;
   }
   const Interval<T> offset{Down(ta - m), Up(tb - m), false};
-  return Meet(natural, atMid + derivative * offset);
+  return {Meet(natural, atMid + derivative * offset), derivative, true};
 }
 
 // The box b − origin, rounded outward.

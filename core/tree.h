@@ -107,7 +107,8 @@ FM_CPU_GPU inline Interval<T> FreeFormSegmentRange(const FreeFormView<T>& ff, Ve
     f = ff.perturbations[i].factor;
     return true;
   };
-  return FreeFormSegment(ff.base.OnRay(o, d), ff.perturbationCount, term, ff.degree, ta, tb);
+  return FreeFormSegment(ff.base.OnRay(o, d), ff.perturbationCount, term, ff.degree, ta, tb)
+      .value;
 }
 
 template <class T>
