@@ -13,8 +13,10 @@ inline constexpr int kMaxPerturbations = 64;
 template <class T> struct Perturbation {
   Quadric<T> quadric;
   T factor;
-  // Known to be positive wherever this copy is used (per-tile pruning proved it): added without
-  // the max(·, 0) test, and its Q has no root to split a ray at.
+  // Known to be positive wherever this copy is used (per-cell pruning proved it, with a margin of
+  // many roundings, so Q as computed is positive too): its Q has no root to split a ray at. The
+  // value keeps its max(·, 0) test, which then always passes: testing the flag instead costs more
+  // than the comparison it saves (march at 1920×1080: 752 against 500 ms per frame).
   bool positive = false;
 
   template <class U> FM_CPU_GPU Perturbation<U> Cast() const {
@@ -47,7 +49,7 @@ template <class T> FM_CPU_GPU inline T FreeFormValue(const FreeFormView<T>& ff, 
   for (int i = 0; i < ff.perturbationCount; ++i) {
     const Perturbation<T>& pi = ff.perturbations[i];
     const T q = pi.quadric.Value(p);
-    if (pi.positive || q > T(0)) value += pi.factor * PowInt(q, ff.degree);
+    if (q > T(0)) value += pi.factor * PowInt(q, ff.degree);
   }
   return value;
 }
@@ -60,7 +62,7 @@ FM_CPU_GPU inline Vec3<T> FreeFormGradient(const FreeFormView<T>& ff, Vec3<T> wo
   for (int i = 0; i < ff.perturbationCount; ++i) {
     const Quadric<T>& q = ff.perturbations[i].quadric;
     const T v = q.Value(p);
-    if (ff.perturbations[i].positive || v > T(0)) {
+    if (v > T(0)) {
       const T w = ff.perturbations[i].factor * T(ff.degree) * PowInt(v, ff.degree - 1);
       g += w * q.Gradient(p);
     }

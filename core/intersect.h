@@ -46,7 +46,7 @@ template <class T> struct RayRestriction {
   Quadratic<T> base;
   Quadratic<T> perturbation[kMaxPerturbations];
   T factor[kMaxPerturbations];
-  bool positive[kMaxPerturbations];  // positive all along the ray: no max, no breaks
+  bool positive[kMaxPerturbations];  // positive all along the ray: no roots to break at
   int count;
   int degree;
 
@@ -66,7 +66,7 @@ template <class T> struct RayRestriction {
     T value = base(t);
     for (int i = 0; i < count; ++i) {
       const T q = perturbation[i](t);
-      if (positive[i] || q > T(0)) value += factor[i] * PowInt(q, degree);
+      if (q > T(0)) value += factor[i] * PowInt(q, degree);
     }
     return value;
   }
