@@ -15,6 +15,10 @@ foreach(name cli_test cli_sequence_test)
   add_dependencies(${name} freemorph)
 endforeach()
 
+fm_add_test(cli_device_test SOURCES cli_device_test.cpp LIBS fm_render_cuda)
+target_compile_definitions(cli_device_test PRIVATE FM_FREEMORPH_EXE="$<TARGET_FILE:freemorph>")
+add_dependencies(cli_device_test freemorph)
+
 fm_add_test(golden_framemd5_test SOURCES golden_framemd5_test.cpp)
 target_compile_definitions(golden_framemd5_test PRIVATE FM_FREEMORPH_EXE="$<TARGET_FILE:freemorph>")
 add_dependencies(golden_framemd5_test freemorph)

@@ -105,7 +105,7 @@ Exit RunCheck(const std::string& clipPath, const CheckOptions& options, const Ru
   std::optional<FrameProgress> progress;
   progress.emplace(run.err, run.Progress(options.quiet), int(frames.size()));
   const std::function<FrameBuffers(int, const std::atomic<bool>&)> render =
-      FrameRenderer(clip, frames, settings);
+      FrameRenderer(clip, frames, settings, options.device);
   const std::function<void(int, FrameBuffers&)> compare = [&](int index, FrameBuffers& frame) {
     const int number = frames[std::size_t(index)];
     Rgb8Image rendered(frame.width, frame.height);

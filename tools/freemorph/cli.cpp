@@ -30,6 +30,7 @@ const char kExitStatus[] =
     "  4    I/O error: a file could not be read or written (the message names it and gives\n"
     "       the system's or library's reason); files completed before stay\n"
     "  5    check: a frame differs from the reference\n"
+    "  6    --device cuda without a usable CUDA device, or in a build without CUDA\n"
     "  130  cancelled by Ctrl-C (SIGINT); frames completed before stay, nothing else is\n"
     "       written\n";
 
@@ -98,7 +99,11 @@ std::string ParallelSettingsHelp() {
          std::to_string(defaults.tileSize) + ")\n";
 }
 
-std::string RenderSettingsHelp() { return TraceSettingsHelp() + ParallelSettingsHelp(); }
+std::string RenderSettingsHelp() {
+  return TraceSettingsHelp() + ParallelSettingsHelp() +
+         "      --device D      cpu or cuda (default cpu); cuda without a usable device, or in\n"
+         "                      a build without CUDA, exits with status 6\n";
+}
 
 std::string SizeHelp(const std::string& what) {
   return "      --size WxH      " + what + ": sides 1 to " + std::to_string(kMaxImageSide) +
@@ -470,7 +475,9 @@ double ParseFraction(const std::string& flag, const std::string& text) {
 // what no other flag set, wherever it stood on the line.
 class RenderFlags {
  public:
-  explicit RenderFlags(RenderSettings& settings) : s_(settings) {}
+  // `device`: where --device goes; null for a command that renders on the CPU only.
+  explicit RenderFlags(RenderSettings& settings, Device* device = nullptr)
+      : s_(settings), device_(device) {}
 
   // False for a flag that is not one of them.
   bool Parse(const std::string& flag, ArgReader& reader) {
@@ -498,6 +505,8 @@ class RenderFlags {
       s_.tileSize = ParseInt(flag, reader.Value(flag), 1, kMaxImageSide);
     } else if (flag == "--size") {
       ParseSize(reader.Value(flag), s_.width, s_.height);
+    } else if (flag == "--device" && device_) {
+      *device_ = ParseChoice(flag, reader, kDeviceNames).value;
     } else {
       return false;
     }
@@ -510,6 +519,7 @@ class RenderFlags {
 
  private:
   RenderSettings& s_;
+  Device* device_;
   ExplicitSettings given_;
   const QualityPreset* quality_ = nullptr;
 };
@@ -566,7 +576,7 @@ void ReadFlags(ArgReader& reader, const std::string& command, std::string& posit
 void ParseRender(ArgReader& reader, Invocation& inv) {
   RenderOptions& opt = inv.render;
   std::set<std::string> seen;
-  RenderFlags renderFlags(opt.settings);
+  RenderFlags renderFlags(opt.settings, &opt.device);
   ReadFlags(reader, "render", inv.scenePath, "CLIP", seen,
             [&](const std::string& flag, const std::string& token) {
               if (flag == "--output") {
@@ -657,7 +667,7 @@ void ParseEncode(ArgReader& reader, Invocation& inv) {
 void ParseCheck(ArgReader& reader, Invocation& inv) {
   CheckOptions& opt = inv.check;
   std::set<std::string> seen;
-  RenderFlags renderFlags(opt.settings);
+  RenderFlags renderFlags(opt.settings, &opt.device);
   ReadFlags(reader, "check", inv.scenePath, "CLIP", seen,
             [&](const std::string& flag, const std::string&) {
               if (flag == "--against") {
@@ -688,7 +698,7 @@ void ParseCheck(ArgReader& reader, Invocation& inv) {
 void ParseSheet(ArgReader& reader, Invocation& inv) {
   SheetOptions& opt = inv.sheet;
   std::set<std::string> seen;
-  RenderFlags renderFlags(opt.settings);
+  RenderFlags renderFlags(opt.settings, &opt.device);
   ReadFlags(reader, "sheet", inv.scenePath, "CLIP", seen,
             [&](const std::string& flag, const std::string& token) {
               if (flag == "--output") {

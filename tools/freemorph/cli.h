@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "tools/freemorph/device.h"
 #include "anim/clip.h"
 #include "render_cpu/renderer.h"
 #include "tools/io/video_writer.h"
@@ -19,6 +20,7 @@ enum class Exit : int {
   InvalidScene = 3,
   Io = 4,
   Mismatch = 5,     // check: a frame differs from the reference
+  NoDevice = 6,     // --device cuda without a usable CUDA device (or a build without CUDA)
   Cancelled = 130,  // 128 + SIGINT, as a shell reports a process killed by Ctrl-C
 };
 
@@ -51,6 +53,7 @@ struct RenderOptions {
   bool md5 = false;
   bool quiet = false;
   bool skipExisting = false;
+  Device device = Device::Cpu;
   bool labels = false;  // object names drawn on the beauty (tools/freemorph/labels.h)
 };
 
@@ -69,6 +72,7 @@ struct CheckOptions {
   std::string diffPath;             // empty: <against stem>.diff.png beside it
   std::optional<FrameSpec> frames;  // empty: every frame of the reference
   RenderSettings settings;          // width 0: the reference's size
+  Device device = Device::Cpu;
   bool quiet = false;
 };
 
@@ -78,6 +82,7 @@ struct SheetOptions {
   int every = 0;            // 0: so that there are at most kSheetDefaultThumbnails
   int columns = 0;          // 0: min(thumbnails, kSheetDefaultColumns)
   RenderSettings settings;  // width 0: the scene's size, shrunk to kSheetDefaultWidth wide
+  Device device = Device::Cpu;
   bool quiet = false;
 };
 

@@ -42,11 +42,12 @@ void RenderSize(const Clip& clip, const RenderSettings& settings, int& width, in
 }
 
 std::function<FrameBuffers(int, const std::atomic<bool>&)> FrameRenderer(
-    const Clip& clip, const std::vector<int>& frames, const RenderSettings& settings) {
-  return [&clip, &frames, settings](int index, const std::atomic<bool>& stop) {
+    const Clip& clip, const std::vector<int>& frames, const RenderSettings& settings,
+    Device device) {
+  return [&clip, &frames, settings, device](int index, const std::atomic<bool>& stop) {
     RenderControl control;
     control.cancel = &stop;
-    return RenderFrame(clip.SceneAt(double(frames[std::size_t(index)])), settings, control);
+    return RenderOn(device, clip.SceneAt(double(frames[std::size_t(index)])), settings, control);
   };
 }
 

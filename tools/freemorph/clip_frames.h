@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tools/freemorph/device.h"
 #include "anim/clip.h"
 #include "render_cpu/renderer.h"
 #include "tools/freemorph/cli.h"
@@ -27,6 +28,7 @@ void RenderSize(const Clip& clip, const RenderSettings& settings, int& width, in
 // Renders frames[index] of the clip, stopping when `stop` is set: the producer of the frame
 // pipeline for commands that render a list of frames.
 std::function<FrameBuffers(int, const std::atomic<bool>&)> FrameRenderer(
-    const Clip& clip, const std::vector<int>& frames, const RenderSettings& settings);
+    const Clip& clip, const std::vector<int>& frames, const RenderSettings& settings,
+    Device device = Device::Cpu);
 
 }  // namespace fm::cli

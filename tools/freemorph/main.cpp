@@ -93,6 +93,9 @@ int main(int argc, char** argv) {
   } catch (const fm::IoError& e) {
     std::cerr << "freemorph: " << e.what() << "\n";
     return Code(Exit::Io);
+  } catch (const fm::NoDevice& e) {
+    std::cerr << "freemorph: " << e.what() << "\n";
+    return Code(Exit::NoDevice);
   } catch (const fm::Cancelled&) {
     std::cerr << "freemorph: cancelled\n";
     return Code(Exit::Cancelled);

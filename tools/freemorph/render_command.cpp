@@ -163,7 +163,7 @@ void RunRender(const std::string& clipPath, const RenderOptions& options, const 
           control.cancel = &stop;
           if (tiles) control.progress = [&](int done, int all) { tiles->Show(done, all); };
           const SceneData scene = clip.SceneAt(double(item.plan.frame));
-          item.buffers = RenderFrame(scene, options.settings, control);
+          item.buffers = RenderOn(options.device, scene, options.settings, control);
           if (options.labels) DrawObjectLabels(scene, *item.buffers);
         }
         return item;

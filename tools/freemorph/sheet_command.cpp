@@ -43,7 +43,7 @@ void RunSheet(const std::string& clipPath, const SheetOptions& options, const Ru
   std::optional<FrameProgress> progress;
   progress.emplace(run.err, run.Progress(options.quiet), int(frames.size()));
   const std::function<FrameBuffers(int, const std::atomic<bool>&)> render =
-      FrameRenderer(clip, frames, settings);
+      FrameRenderer(clip, frames, settings, options.device);
   const std::function<void(int, FrameBuffers&)> place = [&](int index, FrameBuffers& frame) {
     Rgb8Image thumb(frame.width, frame.height);
     thumb.rgb = ToSrgb8(frame);
