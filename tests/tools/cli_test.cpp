@@ -247,6 +247,36 @@ TEST_F(Cli, InfoDescribesTheScene) {
   EXPECT_EQ(Run({"info", "bad.yaml"}).code, 3);
 }
 
+TEST_F(Cli, InfoListsMorphsAndTrees) {
+  WriteText(Work("tree.yaml"), R"(format: 1
+objects:
+  - name: a
+    visible: false
+    freeform: {base: {shape: sphere, radius: 1}}
+  - name: b
+    visible: false
+    freeform:
+      base: {shape: sphere, center: [1, 0, 0], radius: 1}
+      perturbations: [{shape: sphere, center: [1.5, 0, 0], radius: 0.3, factor: 2}]
+  - name: m
+    morph: {from: a, to: b, s: 0.25}
+  - name: t
+    tree:
+      blend: smooth_union
+      k: 0.5
+      of: [{object: a}, {union: [{object: b}, {object: a}]}]
+)");
+  const Result r = Run({"info", "tree.yaml"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, "objects: 0\nmorphs: 1\n")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "  [0] m: s 0.25, 0 + 1 perturbations, 30 coefficients\n")) << r.out;
+  // Leaves a, b, a: 10 + 20 + 10 coefficients; the operators in postfix order of appearance.
+  EXPECT_TRUE(Contains(r.out, "trees: 1\n  [0] t: 3 leaves, 1 perturbation, 1 union, "
+                              "1 smooth_union, 40 coefficients, bounds "))
+      << r.out;
+  EXPECT_TRUE(Contains(r.out, " of scene file, 70 coefficients, 560 bytes as doubles\n")) << r.out;
+}
+
 TEST_F(Cli, HelpAndVersion) {
   for (const std::vector<std::string>& args :
        std::vector<std::vector<std::string>>{{"--help"}, {"-h"}, {"help"}}) {

@@ -1,5 +1,7 @@
 #include "tools/freemorph/commands.h"
 
+#include <algorithm>
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -9,6 +11,7 @@
 #include <fstream>
 #include <optional>
 
+#include "anim/blend_table.h"
 #include "anim/clip.h"
 #include "tools/freemorph/clip_frames.h"
 
@@ -44,6 +47,19 @@ std::string Rate(FrameRate rate) {
 
 std::string Bytes(std::uintmax_t n) { return std::to_string(n) + (n == 1 ? " byte" : " bytes"); }
 
+// A tree operator as the scene file names it.
+std::string NodeName(NodeOp op) {
+  if (const BlendInfo* blend = BlendInfoOf(op)) return std::string(blend->name);
+  switch (op) {
+    case NodeOp::Union: return "union";
+    case NodeOp::Intersection: return "intersection";
+    case NodeOp::Subtraction: return "subtraction";
+    case NodeOp::Morph: return "morph";
+    case NodeOp::Negate: return "negate";
+    default: return "leaf";
+  }
+}
+
 }  // namespace
 
 void RunValidate(const std::string& clipPath, std::ostream& out) {
@@ -78,18 +94,62 @@ void RunInfo(const std::string& scenePath, std::ostream& out) {
   out << "objects: " << scene.objects.size() << "\n";
 
   std::uintmax_t coefficients = 0;
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const FreeFormData& ff = scene.objects[i];
-    const std::size_t n = std::size_t(kCoefficientsPerQuadric) * (1 + ff.perturbations.size());
-    coefficients += n;
-    out << "  [" << i << "] " << (ff.name.empty() ? "(unnamed)" : ff.name) << ": degree "
-        << ff.degree << ", " << ff.perturbations.size()
-        << (ff.perturbations.size() == 1 ? " perturbation, " : " perturbations, ") << n
-        << " coefficients, bounds ";
-    if (ff.bounds.Empty())
+  auto bounds = [&](const Box<double>& b) {
+    if (b.Empty())
       out << "empty";
     else
-      out << Vec(ff.bounds.lo) << " .. " << Vec(ff.bounds.hi);
+      out << Vec(b.lo) << " .. " << Vec(b.hi);
+  };
+  auto quadrics = [](const FreeFormData& ff) {
+    return std::size_t(kCoefficientsPerQuadric) * (1 + ff.perturbations.size());
+  };
+  auto named = [](const std::string& name) { return name.empty() ? "(unnamed)" : name; };
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const FreeFormData& ff = scene.objects[i];
+    const std::size_t n = quadrics(ff);
+    coefficients += n;
+    out << "  [" << i << "] " << named(ff.name) << ": degree " << ff.degree << ", "
+        << ff.perturbations.size()
+        << (ff.perturbations.size() == 1 ? " perturbation, " : " perturbations, ") << n
+        << " coefficients, bounds ";
+    bounds(ff.bounds);
+    out << "\n";
+  }
+  if (!scene.morphs.empty()) out << "morphs: " << scene.morphs.size() << "\n";
+  for (std::size_t i = 0; i < scene.morphs.size(); ++i) {
+    const MorphData& m = scene.morphs[i];
+    const std::size_t n = quadrics(m.from) + quadrics(m.to);
+    coefficients += n;
+    out << "  [" << i << "] " << named(m.name) << ": s " << Num(m.s) << ", "
+        << m.from.perturbations.size() << " + " << m.to.perturbations.size()
+        << " perturbations, " << n << " coefficients\n";
+  }
+  if (!scene.trees.empty()) out << "trees: " << scene.trees.size() << "\n";
+  for (std::size_t i = 0; i < scene.trees.size(); ++i) {
+    const TreeData& t = scene.trees[i];
+    std::size_t n = 0, perturbations = 0;
+    for (const FreeFormData& leaf : t.leaves) {
+      n += quadrics(leaf);
+      perturbations += leaf.perturbations.size();
+    }
+    coefficients += n;
+    // Operators by name, in the order they first appear in the postfix list.
+    std::vector<std::pair<std::string, int>> ops;
+    for (const TreeNode<double>& node : t.nodes) {
+      if (node.op.op == NodeOp::Leaf) continue;
+      const std::string name = NodeName(node.op.op);
+      auto it = std::find_if(ops.begin(), ops.end(), [&](const auto& o) { return o.first == name; });
+      if (it == ops.end())
+        ops.emplace_back(name, 1);
+      else
+        ++it->second;
+    }
+    out << "  [" << i << "] " << named(t.name) << ": " << t.leaves.size()
+        << (t.leaves.size() == 1 ? " leaf, " : " leaves, ") << perturbations
+        << (perturbations == 1 ? " perturbation, " : " perturbations, ");
+    for (const auto& [name, count] : ops) out << count << " " << name << ", ";
+    out << n << " coefficients, bounds ";
+    bounds(t.bounds);
     out << "\n";
   }
   std::error_code ec;
