@@ -203,12 +203,7 @@ void RenderAll(const SceneData& scene, const RenderSettings& settings, const Til
 
 }  // namespace
 
-FrameBuffers RenderFrame(const SceneData& sceneIn, const RenderSettings& settings,
-                         const RenderControl& control) {
-  if (settings.tileSize < 1) throw ValueError("tile size must be at least 1");
-  if (settings.threads < 0) throw ValueError("thread count must not be negative");
-  if (settings.trace.march.steps < 1) throw ValueError("march steps must be at least 1");
-  if (settings.trace.march.bisections < 0) throw ValueError("march bisections must not be negative");
+SceneData SizedScene(const SceneData& sceneIn, const RenderSettings& settings) {
   SceneData scene = sceneIn;
   if (settings.width > 0 && settings.height > 0) {
     scene.width = settings.width;
@@ -216,6 +211,20 @@ FrameBuffers RenderFrame(const SceneData& sceneIn, const RenderSettings& setting
   }
   scene.camera.width = scene.width;
   scene.camera.height = scene.height;
+  return scene;
+}
+
+void CheckTraceSettings(const TraceSettings& trace) {
+  if (trace.march.steps < 1) throw ValueError("march steps must be at least 1");
+  if (trace.march.bisections < 0) throw ValueError("march bisections must not be negative");
+}
+
+FrameBuffers RenderFrame(const SceneData& sceneIn, const RenderSettings& settings,
+                         const RenderControl& control) {
+  if (settings.tileSize < 1) throw ValueError("tile size must be at least 1");
+  if (settings.threads < 0) throw ValueError("thread count must not be negative");
+  CheckTraceSettings(settings.trace);
+  const SceneData scene = SizedScene(sceneIn, settings);
 
   FrameBuffers out;
   out.width = scene.width;

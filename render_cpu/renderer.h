@@ -39,6 +39,14 @@ struct RenderControl {
   RenderStats* stats = nullptr;                        // filled when given
 };
 
+// The scene at the settings' size (the scene's own when width or height is 0), its camera sized
+// to match: what every backend renders.
+SceneData SizedScene(const SceneData& scene, const RenderSettings& settings);
+
+// Throws ValueError for trace settings out of range (march steps and bisections), the checks every
+// backend shares.
+void CheckTraceSettings(const TraceSettings& trace);
+
 // Throws ValueError for settings out of range, Cancelled when stopped.
 FrameBuffers RenderFrame(const SceneData& scene, const RenderSettings& settings,
                          const RenderControl& control = {});

@@ -39,10 +39,7 @@ void RequireDevice() {
   if (!problem.empty()) throw NoDevice(problem);
 }
 
-void Validate(const RenderSettings& settings) {
-  if (settings.trace.march.steps < 1) throw ValueError("march steps must be at least 1");
-  if (settings.trace.march.bisections < 0) throw ValueError("march bisections must not be negative");
-}
+void Validate(const RenderSettings& settings) { CheckTraceSettings(settings.trace); }
 
 // Device memory that grows to the largest frame seen and is kept for the next.
 class DeviceBuffer {
@@ -330,13 +327,7 @@ CellArena<T> ReserveCells(const CellCapacity& cap, int cellsX, int cells, int* k
 }  // namespace
 
 template <class T> void CudaSequence::Impl::Submit(const SceneData& sceneIn, Slot& slot) {
-  SceneData scene = sceneIn;
-  if (settings.width > 0 && settings.height > 0) {
-    scene.width = settings.width;
-    scene.height = settings.height;
-  }
-  scene.camera.width = scene.width;
-  scene.camera.height = scene.height;
+  const SceneData scene = SizedScene(sceneIn, settings);
   const FlatScene<T> flat(scene);
 
   slot.width = scene.width;
