@@ -1,6 +1,12 @@
 #pragma once
 // The tree object the tree tests share: a blend of an object leaf, a transform node and a morph of
-// a subtraction, inside an object with its own transform and a named material.
+// a subtraction, inside an object with its own transform and a named material; and the loaders
+// the tree tests read it and their bad scenes with.
+#include <string>
+#include <vector>
+
+#include "anim/scene_loader.h"
+#include "core/error.h"
 
 namespace fm::test {
 
@@ -37,5 +43,19 @@ objects:
                 - freeform: {base: {shape: sphere, center: [0, 0, 1], radius: 0.5}}
             s: 0.25
 )";
+
+inline SceneDesc Loaded(const char* text = kTree) { return LoadSceneText(text, "tree.yaml"); }
+
+// The diagnostics of a scene the loader refuses, formatted; none when it loads.
+inline std::vector<std::string> Problems(const std::string& text) {
+  try {
+    LoadSceneText(text, "bad.yaml");
+  } catch (const ConfigError& e) {
+    std::vector<std::string> lines;
+    for (const Diagnostic& d : e.Diagnostics()) lines.push_back(d.Format());
+    return lines;
+  }
+  return {};
+}
 
 }  // namespace fm::test

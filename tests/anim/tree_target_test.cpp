@@ -19,18 +19,8 @@ namespace {
 
 using V = Vec3<double>;
 
-SceneDesc Loaded(const char* text = test::kTree) { return LoadSceneText(text, "tree.yaml"); }
-
-std::vector<std::string> Problems(const std::string& text) {
-  try {
-    LoadSceneText(text, "bad.yaml");
-  } catch (const ConfigError& e) {
-    std::vector<std::string> lines;
-    for (const Diagnostic& d : e.Diagnostics()) lines.push_back(d.Format());
-    return lines;
-  }
-  return {};
-}
+using test::Loaded;
+using test::Problems;
 
 // ---- Targets
 
