@@ -77,4 +77,26 @@ FM_CPU_GPU inline bool ProjectToPixel(const CameraView<T>& cam, Vec3<T> p, T& i,
   return true;
 }
 
+// The pixel-coordinate hull of the projections of the box's eight corners (ProjectToPixel), which
+// contains the projection of the whole box. False when a corner is infinite or behind a
+// perspective camera: then no finite hull bounds it.
+template <class T>
+FM_CPU_GPU inline bool ProjectBox(const CameraView<T>& cam, Vec3<T> lo, Vec3<T> hi, T& iLo, T& iHi,
+                                  T& jLo, T& jHi) {
+  iLo = jLo = Infinity<T>();
+  iHi = jHi = -Infinity<T>();
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3<T> p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y,
+                    (corner & 4) ? hi.z : lo.z);
+    if (!(IsFinite(p.x) && IsFinite(p.y) && IsFinite(p.z))) return false;
+    T i, j;
+    if (!ProjectToPixel(cam, p, i, j)) return false;
+    iLo = Min(iLo, i);
+    iHi = Max(iHi, i);
+    jLo = Min(jLo, j);
+    jHi = Max(jHi, j);
+  }
+  return true;
+}
+
 }  // namespace fm

@@ -294,24 +294,6 @@ FM_CPU_GPU inline bool FirstEntryInterval(const RangeOn& range, const ValueAt& v
   return false;
 }
 
-template <class T>
-FM_CPU_GPU inline bool IntersectExact(const FreeFormView<T>& ff, Vec3<T> o, Vec3<T> d, T tMin,
-                                      T tMax, T& tHit) {
-  if (!ClipRayToBox(ff.bounds, o, d, tMin, tMax)) return false;
-  RayRestriction<T> r;
-  r.Set(ff, o, d);
-  return FirstEntryExact(r, tMin, tMax, tHit);
-}
-
-template <class T>
-FM_CPU_GPU inline bool IntersectMarch(const FreeFormView<T>& ff, Vec3<T> o, Vec3<T> d, T tMin,
-                                      T tMax, const MarchSettings& s, T& tHit) {
-  if (!ClipRayToBox(ff.bounds, o, d, tMin, tMax)) return false;
-  RayRestriction<T> r;
-  r.Set(ff, o, d);
-  return FirstEntryMarch(r, tMin, tMax, s, tHit);
-}
-
 // The first entry into {R >= 0} by the method the settings name.
 template <class T, class Restriction>
 FM_CPU_GPU inline bool FirstEntry(const Restriction& r, const TraceSettings& s, T tMin, T tMax,

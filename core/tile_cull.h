@@ -19,18 +19,8 @@ template <class T>
 FM_CPU_GPU inline bool BoxMayCoverPixels(const CameraView<T>& cam, const Box<T>& box,
                                          PixelRect rect) {
   if (box.Empty()) return false;
-  T iLo = Infinity<T>(), iHi = -Infinity<T>(), jLo = Infinity<T>(), jHi = -Infinity<T>();
-  for (int corner = 0; corner < 8; ++corner) {
-    const Vec3<T> p((corner & 1) ? box.hi.x : box.lo.x, (corner & 2) ? box.hi.y : box.lo.y,
-                    (corner & 4) ? box.hi.z : box.lo.z);
-    if (!(IsFinite(p.x) && IsFinite(p.y) && IsFinite(p.z))) return true;
-    T i, j;
-    if (!ProjectToPixel(cam, p, i, j)) return true;
-    iLo = Min(iLo, i);
-    iHi = Max(iHi, i);
-    jLo = Min(jLo, j);
-    jHi = Max(jHi, j);
-  }
+  T iLo, iHi, jLo, jHi;
+  if (!ProjectBox(cam, box.lo, box.hi, iLo, iHi, jLo, jHi)) return true;
   // The projection of a box is inside the hull of its corners' projections; a margin of one
   // pixel absorbs rounding.
   return iHi >= T(rect.x0 - 1) && iLo <= T(rect.x1) && jHi >= T(rect.y0 - 1) && jLo <= T(rect.y1);

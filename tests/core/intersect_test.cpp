@@ -32,6 +32,13 @@ struct TestForm {
   }
 };
 
+TraceSettings Marching(const MarchSettings& march) {
+  TraceSettings ts;
+  ts.method = Method::March;
+  ts.march = march;
+  return ts;
+}
+
 Vec3<double> RandomUnit(std::mt19937& rng) {
   std::normal_distribution<double> n;
   return glm::normalize(Vec3<double>(n(rng), n(rng), n(rng)));
@@ -62,7 +69,7 @@ TEST(IntersectExact, MatchesAnalyticSphere) {
     const double b = glm::dot(oc, r.d), c = glm::dot(oc, oc) - 0.81;
     const double disc = b * b - c;
     double t;
-    const bool hit = IntersectExact(f.View(), r.o, r.d, 0.0, Infinity<double>(), t);
+    const bool hit = Intersect(f.View(), TraceSettings{}, r.o, r.d, 0.0, Infinity<double>(), t);
     if (disc <= 1e-12) {
       if (disc < -1e-12) {
         EXPECT_FALSE(hit);
@@ -89,7 +96,7 @@ TEST(IntersectExact, MatchesAnalyticEllipsoidInDoubleAndFloat) {
     const double a = glm::dot(d, d), b = glm::dot(o, d), c = glm::dot(o, o) - 1;
     const double disc = b * b - a * c;
     double t;
-    const bool hit = IntersectExact(f.View(), r.o, r.d, 0.0, Infinity<double>(), t);
+    const bool hit = Intersect(f.View(), TraceSettings{}, r.o, r.d, 0.0, Infinity<double>(), t);
     if (std::abs(disc) < 1e-10) continue;
     ASSERT_EQ(hit, disc > 0);
     if (!hit) continue;
@@ -97,7 +104,8 @@ TEST(IntersectExact, MatchesAnalyticEllipsoidInDoubleAndFloat) {
     const double expected = c / (-b + std::sqrt(disc));  // the near root, cancellation-free
     EXPECT_LE(std::abs(t - expected), 1e-9 * expected);
     float tf;
-    ASSERT_TRUE(IntersectExact(vf, Vec3<float>(r.o), Vec3<float>(r.d), 0.0f, Infinity<float>(), tf));
+    ASSERT_TRUE(Intersect(vf, TraceSettings{}, Vec3<float>(r.o), Vec3<float>(r.d), 0.0f,
+                          Infinity<float>(), tf));
     EXPECT_LE(std::abs(tf - expected), 1e-4 * expected);
   }
   EXPECT_GT(hits, 1000);
@@ -107,19 +115,23 @@ TEST(IntersectExact, GrazingAndTangentRays) {
   const TestForm f = TestForm::Make(SphereQuadric({0, 0, 0}, 1.0), {});
   double t;
   // Exactly tangent: touches at x = 0.
-  ASSERT_TRUE(IntersectExact(f.View(), {-5, 1, 0}, {1, 0, 0}, 0.0, Infinity<double>(), t));
+  ASSERT_TRUE(
+      Intersect(f.View(), TraceSettings{}, {-5, 1, 0}, {1, 0, 0}, 0.0, Infinity<double>(), t));
   EXPECT_NEAR(t, 5.0, 1e-12);
   // Grazing by 1e-12 inside: a chord of length 2·sqrt(2e-12) ≈ 2.8e-6.
-  ASSERT_TRUE(IntersectExact(f.View(), {-5, 1 - 1e-12, 0}, {1, 0, 0}, 0.0, Infinity<double>(), t));
+  ASSERT_TRUE(Intersect(f.View(), TraceSettings{}, {-5, 1 - 1e-12, 0}, {1, 0, 0}, 0.0,
+                        Infinity<double>(), t));
   EXPECT_NEAR(t, 5.0 - std::sqrt(2e-12), 1e-9);
   // Missing by 1e-12: no hit.
-  EXPECT_FALSE(IntersectExact(f.View(), {-5, 1 + 1e-12, 0}, {1, 0, 0}, 0.0, Infinity<double>(), t));
+  EXPECT_FALSE(Intersect(f.View(), TraceSettings{}, {-5, 1 + 1e-12, 0}, {1, 0, 0}, 0.0,
+                         Infinity<double>(), t));
 }
 
 TEST(IntersectExact, StartsInsideReturnsTheRayStart) {
   const TestForm f = TestForm::Make(SphereQuadric({0, 0, 0}, 1.0), {});
   double t;
-  ASSERT_TRUE(IntersectExact(f.View(), {0.2, 0, 0}, {1, 0, 0}, 0.0, Infinity<double>(), t));
+  ASSERT_TRUE(
+      Intersect(f.View(), TraceSettings{}, {0.2, 0, 0}, {1, 0, 0}, 0.0, Infinity<double>(), t));
   EXPECT_EQ(t, 0.0);
 }
 
@@ -160,7 +172,7 @@ TEST(IntersectExact, AgreesWithDenseSamplingOnPerturbedForms) {
       if (!ClipRayToBox(f.bounds, r.o, r.d, t0, t1)) continue;
       const Sampled s = BruteForce(f.View(), r.o, r.d, t0, t1, 20000);
       double t;
-      const bool hit = IntersectExact(f.View(), r.o, r.d, 0.0, Infinity<double>(), t);
+      const bool hit = Intersect(f.View(), TraceSettings{}, r.o, r.d, 0.0, Infinity<double>(), t);
       hits += hit;
       // Rays whose peak is within rounding of 0 graze a silhouette the sampling cannot resolve.
       if (std::abs(s.peak) < 1e-9) continue;
@@ -195,12 +207,12 @@ TEST(IntersectExact, FindsAThinShellThatMarchingSkips) {
     const Vec3<double> o(-3, y, 0.01), d(1, 0, 0);
     ++rays;
     double t;
-    if (IntersectExact(f.View(), o, d, 0.0, Infinity<double>(), t)) {
+    if (Intersect(f.View(), TraceSettings{}, o, d, 0.0, Infinity<double>(), t)) {
       ++exactHits;
       const double expected = 3 - std::sqrt(1 - y * y - 1e-4);
       EXPECT_NEAR(t, expected, 1e-9);
     }
-    marchHits += IntersectMarch(f.View(), o, d, 0.0, Infinity<double>(), coarse, t);
+    marchHits += Intersect(f.View(), Marching(coarse), o, d, 0.0, Infinity<double>(), t);
   }
   EXPECT_EQ(exactHits, rays);
   EXPECT_LT(marchHits, rays);  // the trade marching makes, counted
@@ -212,13 +224,13 @@ TEST(IntersectExact, FindsATinyBumpOffTheSurface) {
                                     {{SphereQuadric({0.03, 1.5, 0}, 0.01), 1e6}});
   const Vec3<double> o(-3, 1.5, 0), d(1, 0, 0);
   double t;
-  ASSERT_TRUE(IntersectExact(f.View(), o, d, 0.0, Infinity<double>(), t));
+  ASSERT_TRUE(Intersect(f.View(), TraceSettings{}, o, d, 0.0, Infinity<double>(), t));
   EXPECT_GT(t, 3.02);
   EXPECT_LT(t, 3.03);
   EXPECT_NEAR(FreeFormValue(f.View(), o + t * d), 0.0, 1e-9);
   MarchSettings coarse;
   coarse.steps = 32;  // samples at x = -1 + k/16 straddle the droplet
-  EXPECT_FALSE(IntersectMarch(f.View(), o, d, 0.0, Infinity<double>(), coarse, t));
+  EXPECT_FALSE(Intersect(f.View(), Marching(coarse), o, d, 0.0, Infinity<double>(), t));
 }
 
 TEST(IntersectMarch, AgreesWithExactWhereStepsResolveTheSurface) {
@@ -227,8 +239,8 @@ TEST(IntersectMarch, AgreesWithExactWhereStepsResolveTheSurface) {
   MarchSettings s;
   for (const RaySample& r : RandomRays(2000, 8)) {
     double te, tm;
-    const bool he = IntersectExact(f.View(), r.o, r.d, 0.0, Infinity<double>(), te);
-    const bool hm = IntersectMarch(f.View(), r.o, r.d, 0.0, Infinity<double>(), s, tm);
+    const bool he = Intersect(f.View(), TraceSettings{}, r.o, r.d, 0.0, Infinity<double>(), te);
+    const bool hm = Intersect(f.View(), Marching(s), r.o, r.d, 0.0, Infinity<double>(), tm);
     if (he && hm) {
       EXPECT_NEAR(tm, te, 1e-6);
     }

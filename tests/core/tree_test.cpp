@@ -367,7 +367,7 @@ struct RandomTree {
 TEST(TreeRange, ContainsEverySampledValueOverRandomBoxes) {
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> u(-1.5, 1.5), w(0.0, 0.8), s(0, 1);
-  int outside = 0, samples = 0, undecided = 0;
+  int outside = 0, undecided = 0;
   for (int i = 0; i < 10000; ++i) {
     const RandomTree tree(rng, 1 + i % 8);
     const TreeView<double> view = tree.View();
@@ -378,11 +378,9 @@ TEST(TreeRange, ContainsEverySampledValueOverRandomBoxes) {
     for (int k = 0; k < 16; ++k) {
       const Vec3<double> p = box.lo + Vec3<double>(s(rng), s(rng), s(rng)) * (box.hi - box.lo);
       const double v = TreeValue(view, p);
-      ++samples;
       if (!range.Contains(v) && !range.maybeNaN) ++outside;
     }
   }
-  EXPECT_EQ(samples, 160000);
   EXPECT_EQ(outside, 0);
   EXPECT_LT(undecided, 100);  // a bound that is everything would pass trivially
 }

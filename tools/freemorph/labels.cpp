@@ -16,16 +16,8 @@ constexpr float kLabelLinear = 0.8f;
 void DrawLabel(const CameraView<double>& cam, const Box<double>& box, const std::string& name,
                FrameBuffers& frame) {
   if (box.Empty() || name.empty()) return;
-  double iLo = INFINITY, iHi = -INFINITY, jHi = -INFINITY;
-  for (int corner = 0; corner < 8; ++corner) {
-    const Vec3<double> p((corner & 1) ? box.hi.x : box.lo.x, (corner & 2) ? box.hi.y : box.lo.y,
-                         (corner & 4) ? box.hi.z : box.lo.z);
-    double i, j;
-    if (!std::isfinite(p.x + p.y + p.z) || !ProjectToPixel(cam, p, i, j)) return;
-    iLo = std::min(iLo, i);
-    iHi = std::max(iHi, i);
-    jHi = std::max(jHi, j);
-  }
+  double iLo, iHi, jLo, jHi;
+  if (!ProjectBox(cam, box.lo, box.hi, iLo, iHi, jLo, jHi)) return;
   std::string text = name;
   for (char& c : text) c = char(std::toupper(static_cast<unsigned char>(c)));
   const int scale = std::max(1, frame.height / 360);
