@@ -21,35 +21,24 @@ template <class T>
 FM_CPU_GPU inline PixelResult<T> RenderPixel(const SceneView<T>& scene, const TraceSettings& ts,
                                              int i, int j) {
   const Ray<T> ray = CameraRay(scene.camera, i, j);
-  // Free forms first, then morphs, then trees; only a strictly nearer hit replaces the current one, so ties
-  // go to the earlier object.
+  // Free forms first, then morphs, then trees; only a strictly nearer hit replaces the current
+  // one, so ties go to the earlier object.
   T nearest = Infinity<T>();
   int hitObject = -1;
-  for (int k = 0; k < scene.objectCount; ++k) {
-    T t;
-    if (Intersect(scene.objects[k], ts, ray.origin, ray.direction, T(0), nearest, t) &&
-        (hitObject < 0 || t < nearest)) {
-      nearest = t;
-      hitObject = k;
+  auto traceAll = [&](const auto* objects, int count, int firstIndex) {
+    for (int k = 0; k < count; ++k) {
+      T t;
+      if (Intersect(objects[k], ts, ray.origin, ray.direction, T(0), nearest, t) &&
+          (hitObject < 0 || t < nearest)) {
+        nearest = t;
+        hitObject = firstIndex + k;
+      }
     }
-  }
-  for (int k = 0; k < scene.morphCount; ++k) {
-    T t;
-    if (Intersect(scene.morphs[k], ts, ray.origin, ray.direction, T(0), nearest, t) &&
-        (hitObject < 0 || t < nearest)) {
-      nearest = t;
-      hitObject = scene.objectCount + k;
-    }
-  }
+  };
   const int firstTree = scene.objectCount + scene.morphCount;
-  for (int k = 0; k < scene.treeCount; ++k) {
-    T t;
-    if (Intersect(scene.trees[k], ts, ray.origin, ray.direction, T(0), nearest, t) &&
-        (hitObject < 0 || t < nearest)) {
-      nearest = t;
-      hitObject = firstTree + k;
-    }
-  }
+  traceAll(scene.objects, scene.objectCount, 0);
+  traceAll(scene.morphs, scene.morphCount, scene.objectCount);
+  traceAll(scene.trees, scene.treeCount, firstTree);
   PixelResult<T> out;
   if (hitObject < 0) {
     out.color = scene.background;
