@@ -1,5 +1,6 @@
 # fm_anim: scenes and clips (YAML -> description structs -> core SceneData), timelines and morphs.
 add_library(fm_anim STATIC
+  advection.cpp
   blend_table.cpp
   clip.cpp
   curve.cpp
@@ -11,5 +12,6 @@ add_library(fm_anim STATIC
   shape_table.cpp
   suggest.cpp
   target.cpp
+  texturing.cpp
   timeline.cpp)
-target_link_libraries(fm_anim PUBLIC fm_core PRIVATE yaml-cpp)
+target_link_libraries(fm_anim PUBLIC fm_core PRIVATE yaml-cpp OpenImageIO::OpenImageIO)

@@ -8,12 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "anim/advection.h"
 #include "core/blend.h"
 #include "core/box.h"
 #include "core/error.h"
 #include "core/fm_base.h"
 #include "core/quadric.h"
 #include "core/shading.h"
+#include "core/texture.h"
 
 namespace fm {
 
@@ -110,6 +112,27 @@ struct TreeNodeDesc {
   SourceLocation where;
 };
 
+// How a texture's charts are chosen (key `chart`).
+enum class ChartChoice {
+  Base,        // the base quadric's own parameterisation: sphere or ellipsoid longitude and
+               // latitude, cylinder angle and height
+  Planar,      // projection along `axis`
+  Spherical,   // longitude about `axis` and polar angle from it
+  Cylindrical  // angle about `axis` and height along it
+};
+
+// A texture carried on a free-form object by advected samples (MATH.md §7).
+struct TextureDesc {
+  ChartChoice chart = ChartChoice::Spherical;
+  Vec3<double> axis{0.0, 0.0, 1.0};   // the chart's z axis in the object's frame
+  std::optional<Vec3<double>> center;  // the chart's origin; none: each piece's own centroid
+  Vec2<double> repeat{1.0};            // texture repeats in u and v (ChartSpec::scale)
+  TextureSource source;                // `checker` (the default) or `image`
+  std::optional<double> spacing;       // sample spacing; none: 1/40 of the box's longest side
+  std::vector<FieldParams> fields{FieldParams{}};  // `fields`; default: stick alone
+  SourceLocation where;
+};
+
 struct ObjectDesc {
   std::string name;          // "object<N>" when the file gives none, N the index in `objects`
   bool visible = true;       // hidden objects are not drawn; morphs and trees may still use them
@@ -120,6 +143,7 @@ struct ObjectDesc {
   FreeFormDesc freeform;              // unused when `morph` or `tree` is set
   std::optional<MorphDesc> morph;     // set: this object is a function morph, not a free form
   std::optional<TreeNodeDesc> tree;   // set: this object is a tree, not a free form
+  std::optional<TextureDesc> texture;  // free forms only
   SourceLocation where;
 };
 

@@ -21,6 +21,7 @@
 #include "anim/scene_build.h"
 #include "anim/shape_table.h"
 #include "anim/suggest.h"
+#include "anim/texturing.h"
 #include "core/bounds.h"
 #include "core/free_form.h"
 #include "core/tree.h"
@@ -238,6 +239,11 @@ class Loader {
   bool Coefficients(const Field& f, std::array<double, kQuadricCoeffs>& out);
   void Transform(MapReader& m, TransformDesc& out);
   void Bounds(const Field& f, std::optional<Box<double>>& out);
+  void Texture(const Field& f, TextureDesc& out);
+  void TextureSource(const Field& f, fm::TextureSource& out, bool image);
+  void TextureFields(const Field& f, std::vector<FieldParams>& out);
+  void TextureChecks(const Field& f, const ObjectDesc& object);
+  std::optional<Field> textureChart_, textureSpacing_;  // of the texture read last
   bool Bool(const Field& f, bool& out);
   void Morph(const Field& f, std::size_t index, MorphDesc& out);
   void Tree(const Field& f, std::size_t index, TreeNodeDesc& out);
@@ -709,7 +715,8 @@ void Loader::Object(const Field& f, std::size_t index, ObjectDesc& out) {
   MapReader m(*this, f);
   const Field* morph = m.Get("morph");
   const Field* tree = m.Get("tree");
-  const Names freeFormKeys = {"material", "translate", "rotate", "scale", "bounds", "freeform"};
+  const Names freeFormKeys = {"material", "translate", "rotate", "scale",
+                              "bounds",   "freeform",  "texture"};
   if (const Field* ff = m.Get("freeform"); morph && ff)
     Error(*ff, "give either 'freeform' or 'morph', not both");
   if (morph && tree)
@@ -750,6 +757,14 @@ void Loader::Object(const Field& f, std::size_t index, ObjectDesc& out) {
   const std::size_t before = diagnostics_.size();
   Transform(m, out.transform);
   if (const Field* v = m.Get("bounds")) Bounds(*v, out.bounds);
+  if (const Field* t = m.Get("texture")) {
+    if (tree) {
+      Error(*t, "a texture is carried by a free-form object; a tree object has none");
+    } else {
+      out.texture.emplace();
+      Texture(*t, *out.texture);
+    }
+  }
   if (tree) {
     // Its geometry is checked once every object is read (TreeChecks): a leaf may name an object
     // further down the list.
@@ -785,6 +800,199 @@ void Loader::Object(const Field& f, std::size_t index, ObjectDesc& out) {
                                   FormatVecApprox(automatic->hi));
       break;
     }
+  }
+  if (const Field* t = m.Get("texture"); t && out.texture && diagnostics_.size() == before)
+    TextureChecks(*t, out);
+}
+
+// ---- Textures (MATH.md §7)
+
+void Loader::Texture(const Field& f, TextureDesc& out) {
+  if (!IsMap(f, "a texture map")) return;
+  out.where = f.where;
+  MapReader m(*this, f);
+  m.CheckKeys({"chart", "axis", "center", "repeat", "image", "checker", "spacing", "fields"});
+  textureChart_.reset();
+  textureSpacing_.reset();
+  if (const Field* v = m.Get("chart")) textureChart_ = *v;
+  if (const Field* v = m.Get("spacing")) textureSpacing_ = *v;
+  if (const Field* v = m.Get("chart")) {
+    std::string chart;
+    if (Text(*v, chart, "a chart name")) {
+      const Names charts = {"base", "planar", "spherical", "cylindrical"};
+      if (chart == "base") {
+        out.chart = ChartChoice::Base;
+      } else if (chart == "planar") {
+        out.chart = ChartChoice::Planar;
+      } else if (chart == "spherical") {
+        out.chart = ChartChoice::Spherical;
+      } else if (chart == "cylindrical") {
+        out.chart = ChartChoice::Cylindrical;
+      } else {
+        const std::string near = DidYouMean(chart, charts);
+        Error(*v, "unknown chart '" + Excerpt(chart) + "'" +
+                      (near.empty() ? " (expected " + JoinNames(charts) + ")" : near));
+      }
+    }
+  }
+  if (const Field* v = m.Get("axis")) NonZeroVector(*v, out.axis, "axis");
+  if (const Field* v = m.Get("center")) {
+    Vec3<double> c;
+    if (Vector3(*v, c)) out.center = c;
+  }
+  if (out.chart == ChartChoice::Base)
+    for (const char* key : {"axis", "center"})
+      if (const Field* v = m.Get(key))
+        Error(*v, std::string("'") + key +
+                      "' places a projection chart; the base chart follows the base quadric");
+  const Check positive = [](double x) { return x > 0.0; };
+  if (const Field* v = m.Get("repeat")) {
+    if (v->node.IsSequence()) {
+      Record(*v);
+      if (v->node.size() != 2) {
+        Error(*v, "expected a number or a list of 2 numbers, got a list of " +
+                      std::to_string(v->node.size()));
+      } else {
+        for (std::size_t i = 0; i < 2; ++i)
+          Number(Element(*v, i, v->node[i]), out.repeat[int(i)], positive,
+                 "repeat must be > 0");
+      }
+    } else if (double r = 0.0; Number(*v, r, positive, "repeat must be > 0")) {
+      out.repeat = Vec2<double>(r);
+    }
+  }
+  const Field* image = m.Get("image");
+  const Field* checker = m.Get("checker");
+  if (image && checker) Error(*checker, "give either 'image' or 'checker', not both");
+  else if (image) TextureSource(*image, out.source, true);
+  else if (checker) TextureSource(*checker, out.source, false);
+  if (const Field* v = m.Get("spacing")) {
+    double h = 0.0;
+    if (Number(*v, h, positive, "spacing must be > 0")) out.spacing = h;
+  }
+  if (const Field* v = m.Get("fields")) TextureFields(*v, out.fields);
+}
+
+void Loader::TextureSource(const Field& f, fm::TextureSource& out, bool image) {
+  if (image) {
+    std::string path;
+    if (!Text(f, path, "an image file name")) return;
+    if (path.empty()) {
+      Error(f, "image must name a file");
+      return;
+    }
+    out.kind = TextureSource::Kind::Image;
+    out.path = ResolveBeside(file_, path);
+    std::string why;
+    if (!ImageReadable(out.path, why))
+      Error(f, "cannot read texture image '" + out.path + "': " + why);
+    return;
+  }
+  out.kind = TextureSource::Kind::Checker;
+  if (f.node.IsNull()) return;  // `checker:` alone: the defaults
+  if (!IsMap(f, "a checker map with checks and colors")) return;
+  MapReader m(*this, f);
+  m.CheckKeys({"checks", "colors"});
+  if (const Field* v = m.Get("checks"))
+    Number(*v, out.checks, [](double x) { return x > 0.0; }, "checks must be > 0");
+  if (const Field* v = m.Get("colors")) {
+    if (!IsList(*v, "a list of 2 colours")) return;
+    if (v->node.size() != 2) {
+      Error(*v, "expected a list of 2 colours, got " + std::to_string(v->node.size()));
+      return;
+    }
+    const Check nonNegative = [](double x) { return x >= 0.0; };
+    Vector3(Element(*v, 0, v->node[0]), out.colorA, nonNegative, "color components must be >= 0");
+    Vector3(Element(*v, 1, v->node[1]), out.colorB, nonNegative, "color components must be >= 0");
+  }
+}
+
+void Loader::TextureFields(const Field& f, std::vector<FieldParams>& out) {
+  out.clear();
+  if (!IsList(f, "a list of fields")) return;
+  Names types;
+  for (const FieldInfo& info : Fields()) types.emplace_back(info.name);
+  for (std::size_t i = 0; i < f.node.size(); ++i) {
+    const Field e = Element(f, i, f.node[i]);
+    if (!IsMap(e, "a field map with a type")) continue;
+    MapReader m(*this, e);
+    const Field* t = m.Require("type", " (" + JoinNames(types) + ")");
+    std::string type;
+    const FieldInfo* info = nullptr;
+    if (t && Text(*t, type, "a field type")) {
+      for (const FieldInfo& candidate : Fields())
+        if (candidate.name == type) info = &candidate;
+      if (!info) {
+        const std::string near = DidYouMean(type, types);
+        Error(*t, "unknown field type '" + Excerpt(type) + "'" +
+                      (near.empty() ? " (expected " + JoinNames(types) + ")" : near));
+      }
+    }
+    Names all = {"type", "weight"};
+    for (const FieldInfo& candidate : Fields())
+      for (std::string_view p : candidate.params)
+        if (std::find(all.begin(), all.end(), p) == all.end()) all.push_back(p);
+    FieldParams p;
+    if (!info) {
+      m.CheckKeys(all);
+      out.push_back(p);
+      continue;
+    }
+    p.kind = info->kind;
+    m.CheckKeys(Concat({"type", "weight"}, info->params),
+                "for a " + std::string(info->name) + " field", all);
+    const Check finite = nullptr;
+    const Check nonNegative = [](double x) { return x >= 0.0; };
+    const Check unit = [](double x) { return x >= 0.0 && x <= 1.0; };
+    const Check positive = [](double x) { return x > 0.0; };
+    if (const Field* v = m.Get("weight")) Number(*v, p.weight, finite);
+    if (const Field* v = m.Get("axis")) NonZeroVector(*v, p.axis, "axis");
+    if (const Field* v = m.Get("center")) Vector3(*v, p.center);
+    if (const Field* v = m.Get("rate")) Number(*v, p.rate, finite);
+    if (const Field* v = m.Get("stiffness"))
+      Number(*v, p.stiffness, unit, "stiffness must be in [0, 1]");
+    if (const Field* v = m.Get("damping")) Number(*v, p.damping, unit, "damping must be in [0, 1]");
+    if (const Field* v = m.Get("amplitude"))
+      Number(*v, p.amplitude, nonNegative, "amplitude must be >= 0");
+    if (const Field* v = m.Get("scale")) Number(*v, p.scale, positive, "scale must be > 0");
+    if (const Field* v = m.Get("speed")) Number(*v, p.speed, nonNegative, "speed must be >= 0");
+    if (const Field* v = m.Get("seed")) {
+      int seed = 0;
+      if (Integer(*v, seed, 0, std::numeric_limits<int>::max(), "seed must be >= 0"))
+        p.seed = std::uint64_t(seed);
+    }
+    out.push_back(p);
+  }
+}
+
+// Checks that need the whole object: a base chart's base, and a spacing the surface can be seeded
+// at.
+void Loader::TextureChecks(const Field& f, const ObjectDesc& object) {
+  const TextureDesc& t = *object.texture;
+  const ShapeKind base = object.freeform.base.kind;
+  if (t.chart == ChartChoice::Base && base != ShapeKind::Sphere && base != ShapeKind::Ellipsoid &&
+      base != ShapeKind::Cylinder) {
+    const ShapeInfo* info = ShapeInfoOf(base);
+    Error(textureChart_ ? *textureChart_ : f, "the base chart needs a sphere, ellipsoid or cylinder base, got " +
+                               std::string(info ? info->withArticle : "a bare quadric") +
+                               " (choose planar, spherical or cylindrical)");
+    return;
+  }
+  AdvectionFrame frame;
+  try {
+    frame = AdvectionFrameOf(object);
+  } catch (const ValueError&) {
+    Error(f, "the object's free form has no box in its own frame to seed the texture in: give "
+             "bounds");
+    return;
+  }
+  const double h = SpacingOf(object, frame.bounds);
+  const Vec3<double> cells = (frame.bounds.hi - frame.bounds.lo) / h;
+  if (cells.x * cells.y * cells.z > double(kMaxTextureCells)) {
+    Error(textureSpacing_ ? *textureSpacing_ : f, "spacing " + FormatNumber(h) + " seeds a grid of " +
+                          FormatNumber(std::ceil(cells.x) * std::ceil(cells.y) * std::ceil(cells.z)) +
+                          " cells over the object's box, more than " +
+                          std::to_string(kMaxTextureCells) + ": choose a larger spacing");
   }
 }
 

@@ -6,6 +6,7 @@
 #include "anim/blend_table.h"
 #include "anim/shape_table.h"
 #include "anim/suggest.h"
+#include "anim/texturing.h"
 #include "core/free_form.h"
 
 namespace fm {
@@ -331,10 +332,12 @@ class Walker {
       context = Here() + (o.tree ? " is a tree, not a " : " is a free form, not a ") +
                 (name == "freeform" ? "free form" : name);
     }
-    const Segment* k = NextName({"translate", "rotate", "scale", "bounds", "material", body},
-                                Here(), {"name", "visible"}, context,
+    Names keys = {"translate", "rotate", "scale", "bounds", "material", body};
+    if (o.texture) keys.push_back("texture");
+    const Segment* k = NextName(keys, Here(), {"name", "visible"}, context,
                                 o.tree ? Names{"morph", "freeform"} : Names{"morph", "tree"});
     if (!k) return Failed();
+    if (k->name == "texture") return Texture(*o.texture);
     if (k->name == "translate" || k->name == "rotate" || k->name == "scale")
       return Transform(o.transform, k->name);
     if (k->name == "bounds") {
@@ -358,6 +361,32 @@ class Walker {
     }
     if (k->name == "tree") return TreeNode(*o.tree);
     return FreeForm(o.freeform);
+  }
+
+  // Of a texture, only its fields' numbers are animated: its chart and samples are seeded once.
+  TargetResult Texture(TextureDesc& t) {
+    if (!NextName({"fields"}, Here(),
+                  {"chart", "axis", "center", "repeat", "image", "checker", "spacing"}))
+      return Failed();
+    std::size_t i = 0;
+    if (!NextIndex(t.fields.size(), "field", "fields", i)) return Failed();
+    FieldParams& p = t.fields[i];
+    const FieldInfo& info = FieldInfoOf(p.kind);
+    Names values = {"weight"};
+    for (std::string_view name : info.params)
+      if (name != "seed") values.push_back(name);
+    const Segment* s = NextName(values, Here() + " (a " + std::string(info.name) + " field)",
+                                {"type", "seed"});
+    if (!s) return Failed();
+    if (s->name == "weight") return Number(&p.weight);
+    if (s->name == "axis") return NonZeroVector(&p.axis, "axis");
+    if (s->name == "center") return Vector(&p.center);
+    if (s->name == "rate") return Number(&p.rate);
+    if (s->name == "stiffness") return Number(&p.stiffness, {UnitInterval, "stiffness must be in [0, 1]"});
+    if (s->name == "damping") return Number(&p.damping, {UnitInterval, "damping must be in [0, 1]"});
+    if (s->name == "amplitude") return Number(&p.amplitude, {NonNegative, "amplitude must be >= 0"});
+    if (s->name == "scale") return Number(&p.scale, {Positive, "scale must be > 0"});
+    return Number(&p.speed, {NonNegative, "speed must be >= 0"});
   }
 
   // A node's values are the keys of its map, except that a morph node's from, to and s and a

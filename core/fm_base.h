@@ -14,6 +14,7 @@
 
 namespace fm {
 
+template <class T> using Vec2 = glm::vec<2, T, glm::defaultp>;
 template <class T> using Vec3 = glm::vec<3, T, glm::defaultp>;
 template <class T> using Mat3 = glm::mat<3, 3, T, glm::defaultp>;
 

@@ -35,6 +35,9 @@ template <class T> struct FreeFormView {
   // The coefficients are in coordinates p − origin: an object far from the world origin is
   // evaluated near its own, where the terms of Q do not cancel.
   Vec3<T> origin{T(0)};
+  // The scene's index of the object this view draws (PixelResult::object), kept through pruning;
+  // −1 for a morph's end, a tree's leaf or a view built by hand.
+  int id = -1;
 };
 
 template <class T> FM_CPU_GPU inline T PowInt(T x, int k) {

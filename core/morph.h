@@ -11,6 +11,7 @@ template <class T> struct MorphView {
   FreeFormView<T> from, to;
   T s;
   Box<T> bounds;  // contains both ends' boxes: M >= 0 needs F_from >= 0 or F_to >= 0
+  int id = -1;    // as FreeFormView::id
 };
 
 template <class T> FM_CPU_GPU inline T MorphValue(const MorphView<T>& m, Vec3<T> p) {

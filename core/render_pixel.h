@@ -14,7 +14,9 @@ template <class T> struct PixelResult {
   T alpha;
   T depth;         // ray parameter of the first hit with a unit direction; +inf for none
   Vec3<T> normal;  // world-space unit outward normal; 0 for none
-  int object;      // index of the object hit, -1 for none
+  // Index of the object hit in the scene's order (free forms, morphs, trees), whatever pruning
+  // left in the view; -1 for none.
+  int object;
 };
 
 template <class T>
@@ -51,24 +53,28 @@ FM_CPU_GPU inline PixelResult<T> RenderPixel(const SceneView<T>& scene, const Tr
   const Vec3<T> p = ray.origin + nearest * ray.direction;
   Vec3<T> n;
   MaterialView<T> material;
+  int id;
   if (hitObject < scene.objectCount) {
     const FreeFormView<T>& ff = scene.objects[hitObject];
     n = OutwardNormal(ff, p);
     material = scene.materials[ff.material];
+    id = ff.id;
   } else if (hitObject < firstTree) {
     const MorphView<T>& m = scene.morphs[hitObject - scene.objectCount];
     n = OutwardNormal(m, p);
     material = MorphMaterial(m, scene.materials);
+    id = m.id;
   } else {
     const TreeView<T>& tree = scene.trees[hitObject - firstTree];
     n = OutwardNormal(tree, p);
     material = scene.materials[tree.material];
+    id = tree.id;
   }
   out.color = ShadeBlinnPhong(material, scene.lights, scene.lightCount, p, n, -ray.direction);
   out.alpha = T(1);
   out.depth = nearest;
   out.normal = n;
-  out.object = hitObject;
+  out.object = id >= 0 ? id : hitObject;
   return out;
 }
 

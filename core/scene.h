@@ -7,6 +7,7 @@
 #include "affine.h"
 #include "bounds.h"
 #include "scene_view.h"
+#include "texture.h"
 #include "tree.h"
 
 namespace fm {
@@ -48,6 +49,9 @@ struct SceneData {
   std::vector<FreeFormData> objects;  // rendered first, in order
   std::vector<MorphData> morphs;     // then these
   std::vector<TreeData> trees;       // then these
+  // Free-form objects coloured by a texture (TexturedObject::object indexes `objects`), at most
+  // one entry per object. Geometry is unchanged; the texture pass recolours their pixels.
+  std::vector<TexturedObject> textured;
 };
 
 // Where a free form's coefficients are expressed (FreeFormView::origin): the centre of its box when
@@ -102,13 +106,16 @@ template <class T> class FlatScene {
       first += ff.perturbations.size();
       return v;
     };
-    for (const FreeFormData& ff : scene.objects) objects_.push_back(view(ff));
+    for (const FreeFormData& ff : scene.objects) {
+      objects_.push_back(view(ff));
+      objects_.back().id = int(objects_.size()) - 1;
+    }
     for (const MorphData& m : scene.morphs) {
       const FreeFormView<T> from = view(m.from);
       const FreeFormView<T> to = view(m.to);
       const Box<double> box{glm::min(m.from.bounds.lo, m.to.bounds.lo),
                             glm::max(m.from.bounds.hi, m.to.bounds.hi)};
-      morphs_.push_back({from, to, T(m.s), box.Cast<T>()});
+      morphs_.push_back({from, to, T(m.s), box.Cast<T>(), int(objects_.size() + morphs_.size())});
     }
     // Then the trees' nodes and leaves, each tree's in one run; the vectors are sized first so
     // that the views stay valid.
@@ -122,7 +129,8 @@ template <class T> class FlatScene {
     for (const TreeData& t : scene.trees) {
       TreeView<T> tv{treeNodes_.data() + treeNodes_.size(), int(t.nodes.size()),
                      treeLeaves_.data() + treeLeaves_.size(), int(t.leaves.size()),
-                     t.bounds.Cast<T>(), t.material};
+                     t.bounds.Cast<T>(), t.material,
+                     int(objects_.size() + morphs_.size() + trees_.size())};
       for (const TreeNode<double>& n : t.nodes) treeNodes_.push_back(n.Cast<T>());
       for (const FreeFormData& leaf : t.leaves) treeLeaves_.push_back(view(leaf));
       trees_.push_back(tv);

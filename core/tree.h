@@ -25,6 +25,7 @@ template <class T> struct TreeView {
   int leafCount;
   Box<T> bounds;  // world box containing the whole solid
   int material;
+  int id = -1;  // as FreeFormView::id
 };
 
 // Operands an operator pops: 0 for a leaf, 1 for Negate, 2 otherwise.

@@ -1,2 +1,3 @@
-add_library(fm_render_cpu STATIC frame.cpp renderer.cpp)
+add_library(fm_render_cpu STATIC frame.cpp renderer.cpp texture_pass.cpp)
 target_link_libraries(fm_render_cpu PUBLIC fm_core Threads::Threads)
+target_link_libraries(fm_render_cpu PRIVATE OpenImageIO::OpenImageIO)

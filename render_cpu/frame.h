@@ -10,9 +10,14 @@ struct FrameBuffers {
   std::vector<float> rgba;    // 4 per pixel, linear, row 0 at the top
   std::vector<float> depth;   // 1 per pixel (Z); empty unless requested
   std::vector<float> normal;  // 3 per pixel (N.X, N.Y, N.Z); empty unless requested
+  std::vector<float> uv;      // 2 per pixel (U, V) where a textured object was hit, else 0; empty
+                              // unless the scene has a textured object
+  std::vector<int> object;    // 1 per pixel: PixelResult::object; empty unless the scene has a
+                              // textured object (the texture pass reads it)
 
   bool HasDepth() const { return !depth.empty(); }
   bool HasNormal() const { return !normal.empty(); }
+  bool HasUv() const { return !uv.empty(); }
 };
 
 // The beauty as 8-bit sRGB, 3 per pixel, alpha dropped (the background is already in RGB).

@@ -9,6 +9,7 @@
 #include "core/cell_scene.h"
 #include "core/error.h"
 #include "core/render_pixel.h"
+#include "render_cpu/texture_pass.h"
 
 namespace fm {
 namespace {
@@ -115,6 +116,7 @@ void RenderRect(const SceneView<T>& scene, const TraceSettings& trace, int width
       rgba[2] = float(px.color.z);
       rgba[3] = float(px.alpha);
       if (out.HasDepth()) out.depth[idx] = float(px.depth);
+      if (!out.object.empty()) out.object[idx] = px.object;
       if (out.HasNormal()) {
         float* n = &out.normal[idx * 3];
         n[0] = float(px.normal.x);
@@ -231,8 +233,11 @@ FrameBuffers RenderFrame(const SceneData& sceneIn, const RenderSettings& setting
   out.height = scene.height;
   const std::size_t pixels = std::size_t(scene.width) * std::size_t(scene.height);
   out.rgba.assign(pixels * 4, 0.0f);
-  if (settings.depth) out.depth.assign(pixels, 0.0f);
-  if (settings.normal) out.normal.assign(pixels * 3, 0.0f);
+  // The texture pass reads depth, normal and object ids; those not asked for go afterwards.
+  const bool textured = !scene.textured.empty();
+  if (settings.depth || textured) out.depth.assign(pixels, 0.0f);
+  if (settings.normal || textured) out.normal.assign(pixels * 3, 0.0f);
+  if (textured) out.object.assign(pixels, -1);
 
   const int tile = settings.tileSize;
   const Tiling tiling{scene.width, scene.height, tile, (scene.width + tile - 1) / tile,
@@ -241,6 +246,11 @@ FrameBuffers RenderFrame(const SceneData& sceneIn, const RenderSettings& setting
     RenderAll<float>(scene, settings, tiling, control, out);
   else
     RenderAll<double>(scene, settings, tiling, control, out);
+  if (textured) {
+    ApplyTextures(scene, out, settings.threads);
+    if (!settings.depth) out.depth = {};
+    if (!settings.normal) out.normal = {};
+  }
   return out;
 }
 

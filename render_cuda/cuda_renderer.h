@@ -22,7 +22,9 @@ std::string CudaDeviceDescription();
 // apply (cells are the fixed 32×32 squares of core/cell_scene.h on both backends);
 // `control.progress` is called once, with (1, 1), when the frame is done. Throws NoDevice when
 // no device can render, CudaError when a CUDA call fails, ValueError for settings out of range,
-// Cancelled when `control.cancel` is set before the launch.
+// Cancelled when `control.cancel` is set before the launch. SceneData::textured is not applied:
+// textured objects render on the CPU (RenderFrame), and the command line refuses them on the
+// device.
 FrameBuffers RenderFrameCuda(const SceneData& scene, const RenderSettings& settings,
                              const RenderControl& control = {});
 

@@ -102,7 +102,10 @@ TEST(SceneLoader, CorpusCoversEveryKindOfProblem) {
                                      "tree_too_deep",
                                      "tree_too_many_leaves",
                                      "tree_bounds",
-                                     "tree_leaves"});
+                                     "tree_leaves",
+                                     "texture_keys",
+                                     "texture_image",
+                                     "texture_object_kinds"});
 }
 
 TEST(SceneLoader, SeveralErrorsAreAllReported) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "anim/clip.h"
+#include "anim/texturing.h"
 
 namespace fm::test {
 
@@ -18,10 +19,11 @@ inline std::vector<std::string> ClipFiles() {
   return files;
 }
 
-// A clip's first frame (a static scene's only frame).
+// A clip's first frame (a static scene's only frame), textures included.
 inline SceneData LoadClip(const std::string& path) {
   const Clip clip = LoadClipFile(path);
-  return clip.SceneAt(clip.Frames().first);
+  ClipTextures textures(clip);
+  return TexturedSceneAt(clip, textures, clip.Frames().first);
 }
 
 struct ClipFrame {
@@ -32,7 +34,8 @@ struct ClipFrame {
   std::string Name() const { return clip + " frame " + std::to_string(frame); }
 };
 
-// Each clip at its first frame and, when animated, at a middle and its last frame.
+// Each clip at its first frame and, when animated, at a middle and its last frame, textures
+// advected from the first frame.
 inline std::vector<ClipFrame> ClipSampleFrames() {
   std::vector<ClipFrame> frames;
   for (const std::string& path : ClipFiles()) {
@@ -44,7 +47,8 @@ inline std::vector<ClipFrame> ClipSampleFrames() {
       picks.push_back(range.last);
     }
     picks.erase(std::unique(picks.begin(), picks.end()), picks.end());
-    for (int f : picks) frames.push_back({path, f, clip.SceneAt(f)});
+    ClipTextures textures(clip);
+    for (int f : picks) frames.push_back({path, f, TexturedSceneAt(clip, textures, f)});
   }
   return frames;
 }

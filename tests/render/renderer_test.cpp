@@ -179,5 +179,32 @@ TEST(Renderer, RejectsBadSettings) {
   EXPECT_THROW(RenderFrame(scene, s), ValueError);
 }
 
+// Pruning leaves each cell only the objects its rays can meet, so a view's k-th object is not the
+// scene's; the object ids a frame reports are the scene's, pruned or not.
+TEST(Renderer, ObjectIdsAreTheScenesWhateverPruningKept) {
+  SceneData scene = FromText(R"(format: 1
+image: {width: 96, height: 32}
+camera: {position: [0, 0, 6], fov_y: 30}
+objects:
+  - {freeform: {base: {shape: sphere, center: [-1.1, 0, 0], radius: 0.5}}}
+  - {freeform: {base: {shape: sphere, center: [1.1, 0, 0], radius: 0.5}}}
+)");
+  // Object ids are kept for the texture pass: a textured object (here with no samples, so that
+  // no pixel changes colour) makes the frame carry them.
+  scene.textured.push_back(TexturedObject{1, {}, {}});
+  for (const bool prune : {true, false}) {
+    RenderSettings s;
+    s.prune = prune;
+    const FrameBuffers f = RenderFrame(scene, s);
+    ASSERT_EQ(f.object.size(), std::size_t(96 * 32));
+    auto at = [&](int i, int j) { return f.object[std::size_t(j) * 96 + std::size_t(i)]; };
+    // The spheres' centres project to x = 48 ∓ 1.1 / (6 tan 15°) · 16 ≈ 48 ∓ 10.9.
+    EXPECT_EQ(at(37, 16), 0) << "prune " << prune;
+    EXPECT_EQ(at(59, 16), 1) << "prune " << prune;
+    EXPECT_EQ(at(2, 2), -1) << "prune " << prune;
+    EXPECT_FALSE(f.HasDepth());  // read by the texture pass, then dropped: not asked for
+  }
+}
+
 }  // namespace
 }  // namespace fm

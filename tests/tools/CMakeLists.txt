@@ -30,3 +30,7 @@ fm_add_test(cli_tradeoff_test SOURCES cli_tradeoff_test.cpp LIBS fm_cli OpenImag
 target_compile_definitions(cli_tradeoff_test PRIVATE FM_FREEMORPH_EXE="$<TARGET_FILE:freemorph>")
 add_dependencies(cli_tradeoff_test freemorph)
 fm_add_test(labels_test SOURCES labels_test.cpp LIBS fm_cli)
+
+fm_add_test(cli_texture_test SOURCES cli_texture_test.cpp LIBS fm_io OpenImageIO::OpenImageIO)
+target_compile_definitions(cli_texture_test PRIVATE FM_FREEMORPH_EXE="$<TARGET_FILE:freemorph>")
+add_dependencies(cli_texture_test freemorph)

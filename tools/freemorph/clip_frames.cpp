@@ -4,7 +4,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
+#include "anim/texturing.h"
 #include "core/error.h"
 
 namespace fm::cli {
@@ -44,10 +46,12 @@ void RenderSize(const Clip& clip, const RenderSettings& settings, int& width, in
 std::function<FrameBuffers(int, const std::atomic<bool>&)> FrameRenderer(
     const Clip& clip, const std::vector<int>& frames, const RenderSettings& settings,
     Device device) {
-  return [&clip, &frames, settings, device](int index, const std::atomic<bool>& stop) {
+  auto textures = std::make_shared<ClipTextures>(clip, settings.threads);
+  return [&clip, &frames, settings, device, textures](int index, const std::atomic<bool>& stop) {
     RenderControl control;
     control.cancel = &stop;
-    return RenderOn(device, clip.SceneAt(double(frames[std::size_t(index)])), settings, control);
+    const SceneData scene = TexturedSceneAt(clip, *textures, frames[std::size_t(index)]);
+    return RenderOn(device, scene, settings, control);
   };
 }
 

@@ -13,6 +13,7 @@
 
 #include "anim/blend_table.h"
 #include "anim/clip.h"
+#include "anim/texturing.h"
 #include "tools/freemorph/clip_frames.h"
 
 namespace fm::cli {
@@ -65,6 +66,7 @@ std::string NodeName(NodeOp op) {
 void RunValidate(const std::string& clipPath, std::ostream& out) {
   const Clip clip = LoadClip(clipPath);
   clip.SceneAt(double(clip.Frames().first));
+  ClipTextures textures(clip);  // seeds every textured object: a surface too small fails here
   out << clipPath << ": ok\n" << std::flush;
 }
 
@@ -151,6 +153,19 @@ void RunInfo(const std::string& scenePath, std::ostream& out) {
     out << n << " coefficients, bounds ";
     bounds(t.bounds);
     out << "\n";
+  }
+  // Textured objects, seeded at the first frame.
+  ClipTextures textures(clip);
+  SceneData seeded;
+  textures.Attach(clip.DescriptionAt(double(frames.first)), seeded);
+  if (!seeded.textured.empty()) out << "textured: " << seeded.textured.size() << "\n";
+  for (const TexturedObject& t : seeded.textured) {
+    const TextureMesh& m = t.mesh;
+    out << "  [" << t.object << "] " << named(scene.objects[std::size_t(t.object)].name) << ": "
+        << (t.source.kind == TextureSource::Kind::Image ? t.source.path : std::string("checker"))
+        << ", " << m.positions.size() << " samples, " << m.triangles.size() << " triangles, "
+        << m.uPeriods.size() << (m.uPeriods.size() == 1 ? " chart" : " charts") << ", spacing "
+        << Num(m.spacing) << "\n";
   }
   std::error_code ec;
   const std::uintmax_t fileSize = std::filesystem::file_size(scenePath, ec);

@@ -5,6 +5,7 @@
 #include <set>
 #include <vector>
 
+#include "anim/texturing.h"
 #include "core/error.h"
 #include "tools/freemorph/clip_frames.h"
 #include "tools/freemorph/commands.h"
@@ -154,6 +155,9 @@ void RunRender(const std::string& clipPath, const RenderOptions& options, const 
     progress.emplace(run.err, run.Progress(options.quiet), count);
   }
 
+  // Textured objects carry samples from the clip's first frame; frames render in order, so
+  // the advection steps forward once per frame whatever frames were chosen.
+  ClipTextures textures(clip, options.settings.threads);
   const std::function<FrameItem(int, const std::atomic<bool>&)> produce =
       [&](int index, const std::atomic<bool>& stop) {
         FrameItem item;
@@ -162,7 +166,7 @@ void RunRender(const std::string& clipPath, const RenderOptions& options, const 
           RenderControl control;
           control.cancel = &stop;
           if (tiles) control.progress = [&](int done, int all) { tiles->Show(done, all); };
-          const SceneData scene = clip.SceneAt(double(item.plan.frame));
+          const SceneData scene = TexturedSceneAt(clip, textures, item.plan.frame);
           item.buffers = RenderOn(options.device, scene, options.settings, control);
           if (options.labels) DrawObjectLabels(scene, *item.buffers);
         }

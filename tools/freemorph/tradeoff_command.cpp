@@ -8,6 +8,7 @@
 #include <set>
 #include <thread>
 
+#include "anim/texturing.h"
 #include "core/error.h"
 #include "tools/freemorph/clip_frames.h"
 #include "tools/freemorph/commands.h"
@@ -41,7 +42,8 @@ void RunTradeoff(const std::string& scenePath, const TradeoffOptions& options,
   if (frame < range.first || frame > range.last)
     throw UsageError("--frame " + std::to_string(frame) + ": " + scenePath + " has frames " +
                      std::to_string(range.first) + "-" + std::to_string(range.last));
-  const SceneData scene = clip.SceneAt(double(frame));
+  ClipTextures textures(clip, options.settings.threads);
+  const SceneData scene = TexturedSceneAt(clip, textures, frame);
   const bool hasTrees = !scene.trees.empty();
 
   RenderSettings base = options.settings;

@@ -31,6 +31,8 @@ void CheckFrame(const FrameBuffers& frame) {
     throw ValueError("frame depth buffer does not match its size");
   if (frame.HasNormal() && frame.normal.size() != pixels * 3)
     throw ValueError("frame normal buffer does not match its size");
+  if (frame.HasUv() && frame.uv.size() != pixels * 2)
+    throw ValueError("frame uv buffer does not match its size");
 }
 
 // The one place an ImageOutput lives: create by format name, open the temporary path, write the
@@ -79,6 +81,8 @@ void WriteLinearExr(const AtomicFile& file, const FrameBuffers& frame, bool aovs
   std::vector<std::string> names = {"R", "G", "B", "A"};
   if (depth) names.push_back("Z");
   if (normal) names.insert(names.end(), {"N.X", "N.Y", "N.Z"});
+  const bool uv = aovs && frame.HasUv();
+  if (uv) names.insert(names.end(), {"U", "V"});
   const int channels = int(names.size());
 
   // Interleaved in the order of `names`; infinities pass through untouched. EXR colour is
@@ -93,7 +97,11 @@ void WriteLinearExr(const AtomicFile& file, const FrameBuffers& frame, bool aovs
     px[3] = rgba[3];
     int c = 4;
     if (depth) px[c++] = frame.depth[p];
-    if (normal) std::copy_n(&frame.normal[p * 3], 3, px + c);
+    if (normal) {
+      std::copy_n(&frame.normal[p * 3], 3, px + c);
+      c += 3;
+    }
+    if (uv) std::copy_n(&frame.uv[p * 2], 2, px + c);
   }
 
   OIIO::ImageSpec spec(frame.width, frame.height, channels, OIIO::TypeDesc::FLOAT);

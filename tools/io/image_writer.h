@@ -30,7 +30,8 @@ void WriteBeautyPng(const std::string& path, const FrameBuffers& frame);
 
 // EXR whatever the extension, float channels R, G, B, A (linear, as rendered), then Z if
 // frame.HasDepth() (ray distance, +inf where nothing was hit) and N.X, N.Y, N.Z if
-// frame.HasNormal() (unit world normal, 0 where nothing was hit).
+// frame.HasNormal() (unit world normal, 0 where nothing was hit), and U, V if frame.HasUv() (the
+// texture coordinates of textured objects, 0 elsewhere).
 void WriteAovExr(const AtomicFile& file, const FrameBuffers& frame);
 void WriteAovExr(const std::string& path, const FrameBuffers& frame);
 

@@ -1,0 +1,169 @@
+// What texturing costs a frame: renders one frame of a clip with its textures and again with
+// them removed (`scene.textured.clear()`), and prints the median RenderFrame time of each, the
+// difference as a percentage of the untextured time, the texture pass (ApplyTextures) alone, the
+// textured pixel count, and a hash of the textured frame's RGBA and UV buffers (equal hashes: the
+// same bits).
+// Usage: texture_bench [--size WxH] [--threads N] [--repeat N] [--frame F] [CLIP]
+// CLIP defaults to clips/textured_mercury.yaml, the frame to the clip's first. Each configuration
+// is run once to warm up (the first also reads the image textures), then N times.
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "anim/clip.h"
+#include "anim/texturing.h"
+#include "core/error.h"
+#include "render_cpu/renderer.h"
+#include "render_cpu/texture_pass.h"
+
+namespace {
+
+struct Options {
+  int width = 1920, height = 1080, repeat = 5, threads = 0;
+  bool frameGiven = false;
+  int frame = 0;
+  std::string clip = "clips/textured_mercury.yaml";
+};
+
+int Usage() {
+  std::fprintf(stderr,
+               "usage: texture_bench [--size WxH] [--threads N] [--repeat N] [--frame F] [CLIP]\n");
+  return 2;
+}
+
+template <class Run> double MedianMs(int repeat, const Run& run) {
+  std::vector<double> ms;
+  for (int r = 0; r <= repeat; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    run();
+    const auto t1 = std::chrono::steady_clock::now();
+    if (r > 0) ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+// FNV-1a over the bytes of the buffers.
+std::uint64_t Hash(const std::vector<float>& a, const std::vector<float>& b) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const std::vector<float>* v : {&a, &b}) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(v->data());
+    for (std::size_t k = 0; k < v->size() * sizeof(float); ++k) {
+      h ^= bytes[k];
+      h *= 1099511628211ull;
+    }
+  }
+  return h;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    if (a == "--size") {
+      const char* v = value();
+      if (!v || std::sscanf(v, "%dx%d", &opt.width, &opt.height) != 2 || opt.width < 1 ||
+          opt.height < 1)
+        return Usage();
+    } else if (a == "--repeat") {
+      const char* v = value();
+      if (!v || (opt.repeat = std::atoi(v)) < 1) return Usage();
+    } else if (a == "--threads") {
+      const char* v = value();
+      if (!v || (opt.threads = std::atoi(v)) < 0) return Usage();
+    } else if (a == "--frame") {
+      const char* v = value();
+      if (!v) return Usage();
+      opt.frame = std::atoi(v);
+      opt.frameGiven = true;
+    } else if (a.rfind("--", 0) == 0) {
+      return Usage();
+    } else {
+      opt.clip = a;
+    }
+  }
+
+  try {
+    const fm::Clip clip = fm::LoadClipFile(opt.clip);
+    const int frame = opt.frameGiven ? opt.frame : clip.Frames().first;
+    fm::ClipTextures textures(clip, opt.threads);
+    const auto tAdvance0 = std::chrono::steady_clock::now();
+    const fm::SceneData textured = fm::TexturedSceneAt(clip, textures, frame);
+    const double advanceMs = std::chrono::duration<double, std::milli>(
+                                 std::chrono::steady_clock::now() - tAdvance0)
+                                 .count();
+    if (textured.textured.empty()) {
+      std::fprintf(stderr, "%s: no textured object at frame %d\n", opt.clip.c_str(), frame);
+      return 3;
+    }
+    fm::SceneData bare = textured;
+    bare.textured.clear();
+
+    fm::RenderSettings settings;
+    settings.threads = opt.threads;
+    settings.width = opt.width;
+    settings.height = opt.height;
+
+    fm::FrameBuffers result;
+    const double texturedMs =
+        MedianMs(opt.repeat, [&] { result = fm::RenderFrame(textured, settings); });
+    const double bareMs = MedianMs(opt.repeat, [&] { (void)fm::RenderFrame(bare, settings); });
+    // A textured render also fills depth and normal for the pass: their share of the cost.
+    fm::RenderSettings withBuffers = settings;
+    withBuffers.depth = withBuffers.normal = true;
+    const double buffersMs =
+        MedianMs(opt.repeat, [&] { (void)fm::RenderFrame(bare, withBuffers); });
+
+    // The pass alone, on the geometry buffers a textured render leaves (depth and normal kept).
+    const fm::SceneData sized = fm::SizedScene(textured, settings);
+    const fm::FrameBuffers geometry = fm::RenderFrame(textured, withBuffers);
+    fm::FrameBuffers scratch;
+    const double passMs = MedianMs(opt.repeat, [&] {
+      scratch = geometry;
+      fm::ApplyTextures(sized, scratch, opt.threads);
+    });
+    // Copying the buffers is not the pass's work: take it out.
+    const double copyMs = MedianMs(opt.repeat, [&] { scratch = geometry; });
+
+    std::vector<char> isTextured;
+    for (const fm::TexturedObject& t : textured.textured) {
+      if (t.object >= int(isTextured.size())) isTextured.resize(std::size_t(t.object) + 1, 0);
+      isTextured[std::size_t(t.object)] = 1;
+    }
+    std::size_t texturedPixels = 0, hitPixels = 0;
+    for (const int object : geometry.object) {
+      hitPixels += object >= 0;
+      texturedPixels += object >= 0 && object < int(isTextured.size()) && isTextured[std::size_t(object)];
+    }
+    std::size_t samples = 0;
+    for (const fm::TexturedObject& t : textured.textured) samples += t.mesh.positions.size();
+
+    const char* name = std::strrchr(opt.clip.c_str(), '/');
+    name = name ? name + 1 : opt.clip.c_str();
+    std::printf("clip %s, frame %d, %dx%d, threads %d, median of %d (advection to the frame: %.0f ms)\n",
+                name, frame, opt.width, opt.height, opt.threads, opt.repeat, advanceMs);
+    std::printf("  textured pixels   %zu of %zu hit (%zu samples)\n", texturedPixels, hitPixels,
+                samples);
+    std::printf("  RenderFrame, textures removed   %9.2f ms\n", bareMs);
+    std::printf("  RenderFrame, textured           %9.2f ms\n", texturedMs);
+    std::printf("  texturing adds                  %9.2f ms = %+.1f%%\n", texturedMs - bareMs,
+                100.0 * (texturedMs - bareMs) / bareMs);
+    std::printf("  (removed, with depth+normal     %9.2f ms)\n", buffersMs);
+    std::printf("  ApplyTextures alone             %9.2f ms\n", std::max(passMs - copyMs, 0.0));
+    std::printf("  hash of textured RGBA+UV        %016llx\n",
+                (unsigned long long)Hash(result.rgba, result.uv));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "texture_bench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

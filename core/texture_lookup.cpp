@@ -1,0 +1,487 @@
+#include "core/texture_lookup.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fm {
+namespace {
+
+// Grid cells at most: beyond it the cells grow (a 2^20-cell grid costs 8 MB of offsets).
+constexpr double kMaxCells = double(1 << 20);
+
+// Face normals within 60° of the query's, vertex normals within about 73°: the guards that keep
+// the far side of a thin sheet from lending its coordinates.
+constexpr double kTriangleAgreement = 0.5;
+constexpr double kVertexAgreement = 0.3;
+
+bool Finite(Vec3<double> v) { return IsFinite(v.x) && IsFinite(v.y) && IsFinite(v.z); }
+
+// Barycentric coordinates of the point of triangle abc nearest to p (Ericson, Real-Time
+// Collision Detection §5.1.5): by Voronoi region, vertices, then edges, then the face.
+Vec3<double> ClosestBarycentric(Vec3<double> p, Vec3<double> a, Vec3<double> b, Vec3<double> c) {
+  const Vec3<double> ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return {1.0, 0.0, 0.0};
+  const Vec3<double> bp = p - b;
+  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3) return {0.0, 1.0, 0.0};
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
+    const double s = d1 / (d1 - d3);
+    return {1.0 - s, s, 0.0};
+  }
+  const Vec3<double> cp = p - c;
+  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6) return {0.0, 0.0, 1.0};
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
+    const double s = d2 / (d2 - d6);
+    return {1.0 - s, 0.0, s};
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) {
+    const double s = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {0.0, 1.0 - s, s};
+  }
+  const double inv = 1.0 / (va + vb + vc);
+  const double s = vb * inv, t = vc * inv;
+  return {1.0 - s - t, s, t};
+}
+
+// The spacing to index by: the mesh's, else the mean edge length of its triangles, else the box
+// over the square root of the vertex count.
+double SpacingOf(const TextureMesh& mesh, const std::vector<char>& usable, Vec3<double> lo,
+                 Vec3<double> hi, int usableCount) {
+  if (mesh.spacing > 0.0 && IsFinite(mesh.spacing)) return mesh.spacing;
+  double sum = 0.0;
+  long long edges = 0;
+  const int n = int(mesh.positions.size());
+  for (const auto& t : mesh.triangles) {
+    for (int e = 0; e < 3; ++e) {
+      const int a = t[e], b = t[(e + 1) % 3];
+      if (a < 0 || a >= n || b < 0 || b >= n || !usable[a] || !usable[b]) continue;
+      sum += glm::length(mesh.positions[b] - mesh.positions[a]);
+      ++edges;
+    }
+  }
+  if (edges > 0 && sum > 0.0 && IsFinite(sum)) return sum / double(edges);
+  const double s = glm::length(hi - lo) / std::sqrt(double(std::max(usableCount, 1)));
+  return s > 0.0 && IsFinite(s) ? s : 1.0;
+}
+
+}  // namespace
+
+void UvLookup::Grid::Fit(Vec3<double> lo, Vec3<double> hi, double cellSize) {
+  origin = lo;
+  cell = cellSize;
+  const Vec3<double> extent = hi - lo;
+  for (;;) {
+    double total = 1.0;
+    for (int a = 0; a < 3; ++a) total *= std::max(1.0, std::ceil(extent[a] / cell));
+    if (total <= kMaxCells) break;
+    cell *= 1.01 * std::cbrt(total / kMaxCells);
+  }
+  for (int a = 0; a < 3; ++a) dims[a] = std::max(1, int(std::ceil(extent[a] / cell)));
+}
+
+UvLookup::CellRange UvLookup::Grid::Cells(Vec3<double> lo, Vec3<double> hi, int split) const {
+  CellRange r;
+  const double perCell = split / cell;
+  for (int a = 0; a < 3; ++a) {
+    const double last = double(dims[a] * split - 1);
+    const double l = std::floor((lo[a] - origin[a]) * perCell);
+    const double h = std::floor((hi[a] - origin[a]) * perCell);
+    if (!(h >= 0.0 && l <= last)) {  // outside the grid, or NaN
+      r.lo[0] = 1;
+      r.hi[0] = 0;
+      return r;
+    }
+    r.lo[a] = int(std::max(l, 0.0));
+    r.hi[a] = int(std::min(h, last));
+  }
+  return r;
+}
+
+// Counting sort of (cell, item) pairs: count per cell, prefix sums, place; items stay in index
+// order within a cell. `visit(place)` calls place(cell) for every pair.
+template <class Visit>
+void FillCells(std::size_t cells, std::vector<int>& start, std::vector<int>& items,
+               const Visit& visit) {
+  start.assign(cells + 1, 0);
+  visit([&](std::size_t k, int) { ++start[k + 1]; });
+  for (std::size_t k = 0; k < cells; ++k) start[k + 1] += start[k];
+  items.resize(std::size_t(start[cells]));
+  visit([&](std::size_t k, int item) { items[std::size_t(start[k]++)] = item; });
+  // Placing advanced each start to the next cell's: shift back.
+  for (std::size_t k = cells; k > 0; --k) start[k] = start[k - 1];
+  start[0] = 0;
+}
+
+void UvLookup::Build(const TextureMesh& mesh) {
+  mesh_ = &mesh;
+  const int n = int(mesh.positions.size());
+  usable_.assign(mesh.positions.size(), 0);
+  Vec3<double> lo(Infinity<double>()), hi(-Infinity<double>());
+  int usableCount = 0;
+  for (int v = 0; v < n; ++v) {
+    if (!Finite(mesh.positions[v]) || v >= int(mesh.uvs.size()) || v >= int(mesh.charts.size()))
+      continue;
+    usable_[v] = 1;
+    ++usableCount;
+    lo = glm::min(lo, mesh.positions[v]);
+    hi = glm::max(hi, mesh.positions[v]);
+  }
+  triangles_.clear();
+  vertexNormals_.assign(mesh.positions.size(), Vec3<double>(0.0));
+  triangleCells_.items.clear();
+  vertexGrid_.items.clear();
+  if (usableCount == 0) return;
+
+  const double spacing = SpacingOf(mesh, usable_, lo, hi, usableCount);
+  reach_ = 1.5 * spacing;
+  radius_ = 2.0 * spacing;
+  vertexGrid_.Fit(lo - Vec3<double>(radius_), hi + Vec3<double>(radius_), 2.0 * spacing);
+  near_ = 0.2 * vertexGrid_.cell / kSplit;  // a tenth of the spacing unless the grid had to grow
+
+  // Intact triangles and the area-weighted vertex normals they give.
+  for (const auto& t : mesh.triangles) {
+    bool valid = true;
+    for (int k = 0; k < 3; ++k) valid = valid && t[k] >= 0 && t[k] < n && usable_[t[k]];
+    if (!valid || mesh.charts[t[1]] != mesh.charts[t[0]] || mesh.charts[t[2]] != mesh.charts[t[0]])
+      continue;
+    const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+    const Vec3<double> cross = glm::cross(b - a, c - a);  // twice the area, outward
+    const double n2 = glm::dot(cross, cross);
+    if (!(n2 > 0.0) || !IsFinite(n2)) continue;
+    for (int k = 0; k < 3; ++k) vertexNormals_[t[k]] += cross;
+    // The gradients of the barycentric coordinates: (e2 × N, N × e1) / |N|², N = e1 × e2.
+    Triangle tri;
+    tri.a = a;
+    tri.normal = cross / std::sqrt(n2);
+    tri.g1 = glm::cross(c - a, cross) / n2;
+    tri.g2 = glm::cross(cross, b - a) / n2;
+    tri.heights[0] = 1.0 / glm::length(tri.g1 + tri.g2);
+    tri.heights[1] = 1.0 / glm::length(tri.g1);
+    tri.heights[2] = 1.0 / glm::length(tri.g2);
+    for (int k = 0; k < 3; ++k) tri.v[k] = t[k];
+    triangles_.push_back(tri);
+  }
+  for (Vec3<double>& m : vertexNormals_) {
+    const double length = glm::length(m);
+    m = length > 0.0 && IsFinite(length) ? m / length : Vec3<double>(0.0);
+  }
+  FillVertices();
+  FillTriangles();
+}
+
+void UvLookup::FillVertices() {
+  const std::vector<Vec3<double>>& positions = mesh_->positions;
+  FillCells(vertexGrid_.Count(), vertexGrid_.start, vertexGrid_.items, [&](const auto& place) {
+    for (int v = 0; v < int(positions.size()); ++v) {
+      if (!usable_[std::size_t(v)]) continue;
+      const CellRange r = vertexGrid_.Cells(positions[std::size_t(v)], positions[std::size_t(v)]);
+      place(vertexGrid_.Index(r.lo[0], r.lo[1], r.lo[2]), v);
+    }
+  });
+}
+
+// The fine cells of triangle t's grown box that its plane passes within near_ of: a triangle
+// meets few of the cells of its box, and the others need not list it.
+template <class Visit>
+void UvLookup::ForEachCellOfTriangle(int t, const Visit& visit) const {
+  const CellRange& r = ranges_[std::size_t(t)];
+  if (r.Empty()) return;
+  const Triangle& tri = triangles_[std::size_t(t)];
+  const double size = vertexGrid_.cell / kSplit;
+  const Vec3<double> n = tri.normal;
+  // The plane meets the cell grown by near_ iff the centre is within this of it (with a margin
+  // for rounding).
+  const double within =
+      (0.5 * size + near_) * (std::fabs(n.x) + std::fabs(n.y) + std::fabs(n.z)) * (1.0 + 1e-9);
+  const Vec3<double> corner = vertexGrid_.origin + Vec3<double>(0.5 * size) - tri.a;
+  for (int z = r.lo[2]; z <= r.hi[2]; ++z)
+    for (int y = r.lo[1]; y <= r.hi[1]; ++y) {
+      const double yz = (corner.y + y * size) * n.y + (corner.z + z * size) * n.z;
+      for (int x = r.lo[0]; x <= r.hi[0]; ++x)
+        if (std::fabs(yz + (corner.x + x * size) * n.x) <= within) visit(FineCell(x, y, z));
+    }
+}
+
+void UvLookup::FillTriangles() {
+  const std::vector<Vec3<double>>& positions = mesh_->positions;
+  // Each triangle's fine cells, and blocks for the vertex cells they fall in, numbered in cell
+  // order.
+  std::vector<int>& blockOf = triangleCells_.blockOf;
+  blockOf.assign(vertexGrid_.Count(), -1);
+  ranges_.resize(triangles_.size());
+  for (std::size_t t = 0; t < triangles_.size(); ++t) {
+    const int* v = triangles_[t].v;
+    const Vec3<double> a = positions[std::size_t(v[0])], b = positions[std::size_t(v[1])],
+                       c = positions[std::size_t(v[2])];
+    const CellRange r =
+        vertexGrid_.Cells(glm::min(a, glm::min(b, c)) - Vec3<double>(near_),
+                          glm::max(a, glm::max(b, c)) + Vec3<double>(near_), kSplit);
+    ranges_[t] = r;
+    if (r.Empty()) continue;
+    for (int z = r.lo[2] / kSplit; z <= r.hi[2] / kSplit; ++z)
+      for (int y = r.lo[1] / kSplit; y <= r.hi[1] / kSplit; ++y)
+        for (int x = r.lo[0] / kSplit; x <= r.hi[0] / kSplit; ++x)
+          blockOf[vertexGrid_.Index(x, y, z)] = 0;
+  }
+  int blocks = 0;
+  for (int& b : blockOf)
+    if (b >= 0) b = blocks++;
+  FillCells(std::size_t(blocks) * kBlock, triangleCells_.start, triangleCells_.items,
+            [&](const auto& place) {
+              for (int t = 0; t < int(triangles_.size()); ++t) {
+                ForEachCellOfTriangle(t, [&](std::size_t k) { place(k, t); });
+              }
+            });
+}
+
+double UvLookup::Period(int chart) const {
+  const std::vector<double>& periods = mesh_->uPeriods;
+  return chart >= 0 && chart < int(periods.size()) ? periods[std::size_t(chart)] : 0.0;
+}
+
+bool UvLookup::NormalAgrees(int vertex, Vec3<double> n) const {
+  const Vec3<double>& m = vertexNormals_[std::size_t(vertex)];
+  if (m.x == 0.0 && m.y == 0.0 && m.z == 0.0) return true;  // no intact triangle: no evidence
+  return glm::dot(m, n) > kVertexAgreement;
+}
+
+int UvLookup::NearestTriangle(const CellRange& cells, Vec3<double> p, Vec3<double> n, double limit,
+                              Vec3<double>& barycentric) const {
+  const std::vector<Vec3<double>>& positions = mesh_->positions;
+  auto forEach = [&](auto&& visit) {
+    const TriangleCells& tc = triangleCells_;
+    ForEachFineCell(cells, [&](std::size_t k) {
+      for (int item = tc.start[k]; item < tc.start[k + 1]; ++item)
+        visit(tc.items[std::size_t(item)]);
+    });
+  };
+  // A lower bound of the squared distance from p to triangle t, exact when p projects into it:
+  // the height over the plane and, within the plane, the distance to the line of the edge the
+  // projection is beyond. Infinite for a triangle facing away.
+  auto bound = [&](int t, Vec3<double>& l, bool& inside) {
+    const Triangle& tri = triangles_[std::size_t(t)];
+    const Vec3<double> ap = p - tri.a;
+    const double h = glm::dot(ap, tri.normal);
+    l.y = glm::dot(ap, tri.g1);
+    l.z = glm::dot(ap, tri.g2);
+    l.x = 1.0 - l.y - l.z;
+    const double beyond =
+        Max(Max(-l.x * tri.heights[0], -l.y * tri.heights[1]), Max(-l.z * tri.heights[2], 0.0));
+    inside = beyond == 0.0;
+    const double agree = glm::dot(tri.normal, n);
+    return agree > kTriangleAgreement ? h * h + beyond * beyond : Infinity<double>();
+  };
+  // Ties go to the lower index, so that the answer does not depend on the visiting order.
+  double best2 = limit * limit;
+  int nearest = -1;
+  bool nearestInside = false;
+  forEach([&](int t) {
+    Vec3<double> l;
+    bool inside;
+    const double b = bound(t, l, inside);
+    if (b < best2 || (b == best2 && nearest >= 0 && t < nearest)) {
+      best2 = b;
+      nearest = t;
+      nearestInside = inside;
+      barycentric = l;
+    }
+  });
+  if (nearest < 0 || nearestInside) return nearest;
+  // The least bound is not a distance: measure, then measure every triangle whose bound is
+  // below the distance found (rare: p projects into none of them, as beside a crease).
+  auto exact = [&](int t, Vec3<double>& w) {
+    const int* v = triangles_[std::size_t(t)].v;
+    const Vec3<double> a = positions[std::size_t(v[0])], b = positions[std::size_t(v[1])],
+                       c = positions[std::size_t(v[2])];
+    w = ClosestBarycentric(p, a, b, c);
+    const Vec3<double> d = p - (a + w.y * (b - a) + w.z * (c - a));
+    return glm::dot(d, d);
+  };
+  best2 = exact(nearest, barycentric);
+  const int first = nearest;
+  forEach([&](int t) {
+    if (t == first) return;
+    Vec3<double> l;
+    bool inside;
+    if (bound(t, l, inside) > best2) return;
+    Vec3<double> w;
+    const double d2 = exact(t, w);
+    if (d2 < best2 || (d2 == best2 && t < nearest)) {
+      best2 = d2;
+      nearest = t;
+      barycentric = w;
+    }
+  });
+  return best2 < limit * limit ? nearest : -1;
+}
+
+UvHit UvLookup::At(Vec3<double> p, Vec3<double> n) const {
+  if (vertexGrid_.items.empty() || !Finite(p)) return {};
+  if (!triangles_.empty()) {
+    // Nearly always settled in p's own fine cell; else within 3, 9, … times near_, up to reach_:
+    // a triangle within L of p is listed in a cell meeting the box p ± (L − near_).
+    Vec3<double> w;
+    for (double limit = near_;; limit = std::min(3.0 * limit, reach_)) {
+      const Vec3<double> grow(limit - near_);
+      const CellRange cells = vertexGrid_.Cells(p - grow, p + grow, kSplit);
+      const int t = cells.Empty() ? -1 : NearestTriangle(cells, p, n, limit, w);
+      if (t >= 0) return FromTriangle(t, w);
+      if (limit >= reach_) break;
+    }
+  }
+  return FromSamples(p, n);
+}
+
+UvHit UvLookup::FromTriangle(int t, Vec3<double> w) const {
+  const Triangle& tri = triangles_[std::size_t(t)];
+  const int ia = tri.v[0], ib = tri.v[1], ic = tri.v[2];
+  const int chart = mesh_->charts[std::size_t(ia)];
+  const double period = Period(chart);
+  const Vec2<double> ua = mesh_->uvs[std::size_t(ia)];
+  // u of b and c unwrapped next to a's: a triangle across the seam interpolates through it.
+  const Vec2<double> db(Unwrap(mesh_->uvs[std::size_t(ib)].x, ua.x, period) - ua.x,
+                        mesh_->uvs[std::size_t(ib)].y - ua.y);
+  const Vec2<double> dc(Unwrap(mesh_->uvs[std::size_t(ic)].x, ua.x, period) - ua.x,
+                        mesh_->uvs[std::size_t(ic)].y - ua.y);
+  UvHit hit;
+  hit.found = true;
+  hit.source = UvSource::Triangle;
+  hit.chart = chart;
+  const Vec2<double> uv = ua + w.y * db + w.z * dc;
+  hit.uv = {WrapU(uv.x, period), uv.y};
+  // The linear function with values 0, d1, d2 at a, b, c has gradient d1 g1 + d2 g2.
+  const Vec3<double> g1 = tri.g1, g2 = tri.g2;
+  hit.dUdP = db.x * g1 + dc.x * g2;
+  hit.dVdP = db.y * g1 + dc.y * g2;
+  return hit;
+}
+
+UvHit UvLookup::FromSamples(Vec3<double> p, Vec3<double> n) const {
+  const double r2 = radius_ * radius_;
+  const CellRange r = vertexGrid_.Cells(p - Vec3<double>(radius_), p + Vec3<double>(radius_));
+  if (r.Empty()) return FromNearest(p);
+  auto forEach = [&](auto&& visit) {
+    for (int z = r.lo[2]; z <= r.hi[2]; ++z)
+      for (int y = r.lo[1]; y <= r.hi[1]; ++y)
+        for (int x = r.lo[0]; x <= r.hi[0]; ++x) {
+          const std::size_t k = vertexGrid_.Index(x, y, z);
+          for (int item = vertexGrid_.start[k]; item < vertexGrid_.start[k + 1]; ++item) {
+            const int v = vertexGrid_.items[std::size_t(item)];
+            const Vec3<double> d = mesh_->positions[std::size_t(v)] - p;
+            const double d2 = glm::dot(d, d);
+            if (d2 < r2 && NormalAgrees(v, n)) visit(v, d, d2);
+          }
+        }
+  };
+  // The nearest sample facing the right way picks the chart and the u the others unwrap to.
+  double best2 = Infinity<double>();
+  int nearest = -1;
+  forEach([&](int v, Vec3<double>, double d2) {
+    if (d2 < best2 || (d2 == best2 && v < nearest)) {
+      best2 = d2;
+      nearest = v;
+    }
+  });
+  if (nearest < 0) return FromNearest(p);
+  const int chart = mesh_->charts[std::size_t(nearest)];
+  const double period = Period(chart);
+  const Vec2<double> reference = mesh_->uvs[std::size_t(nearest)];
+
+  // Weights (1 − d²/R²)², and the moments of a weighted least-squares plane for the gradient, in
+  // tangent coordinates about p and coordinates relative to the reference.
+  const Vec3<double> axis = std::fabs(n.x) < 0.9 ? Vec3<double>(1, 0, 0) : Vec3<double>(0, 1, 0);
+  const Vec3<double> t1 = glm::normalize(glm::cross(n, axis)), t2 = glm::cross(n, t1);
+  double sw = 0, sa = 0, sb = 0, saa = 0, sab = 0, sbb = 0;
+  double su = 0, sua = 0, sub = 0, sv = 0, sva = 0, svb = 0;
+  forEach([&](int v, Vec3<double> d, double d2) {
+    if (mesh_->charts[std::size_t(v)] != chart) return;
+    const double q = 1.0 - d2 / r2, w = q * q;
+    const Vec2<double> uv = mesh_->uvs[std::size_t(v)];
+    const double du = Unwrap(uv.x, reference.x, period) - reference.x, dv = uv.y - reference.y;
+    const double a = glm::dot(d, t1), b = glm::dot(d, t2);
+    sw += w;
+    sa += w * a;
+    sb += w * b;
+    saa += w * a * a;
+    sab += w * a * b;
+    sbb += w * b * b;
+    su += w * du;
+    sua += w * du * a;
+    sub += w * du * b;
+    sv += w * dv;
+    sva += w * dv * a;
+    svb += w * dv * b;
+  });
+  UvHit hit;
+  hit.found = true;
+  hit.source = UvSource::Samples;
+  hit.chart = chart;
+  hit.uv = {WrapU(reference.x + su / sw, period), reference.y + sv / sw};
+  const double caa = saa - sa * sa / sw, cab = sab - sa * sb / sw, cbb = sbb - sb * sb / sw;
+  const double det = caa * cbb - cab * cab;
+  if (det > 1e-6 * (caa + cbb) * (caa + cbb)) {  // samples not all on one line
+    auto gradient = [&](double s, double sx, double sy) {
+      const double cx = sx - s * sa / sw, cy = sy - s * sb / sw;
+      return ((cbb * cx - cab * cy) / det) * t1 + ((caa * cy - cab * cx) / det) * t2;
+    };
+    hit.dUdP = gradient(su, sua, sub);
+    hit.dVdP = gradient(sv, sva, svb);
+  }
+  return hit;
+}
+
+UvHit UvLookup::FromNearest(Vec3<double> p) const {
+  // Rings of cells about the cell nearest p, until the next ring cannot hold anything nearer:
+  // a point of ring k + 1 is at least k cells from the clamped p, and no nearer to p itself.
+  const Grid& g = vertexGrid_;
+  Vec3<double> q;
+  for (int a = 0; a < 3; ++a)
+    q[a] = std::clamp(p[a], g.origin[a], g.origin[a] + g.dims[a] * g.cell);
+  const CellRange c = g.Cells(q, q);
+  double best2 = Infinity<double>();
+  int nearest = -1;
+  auto visit = [&](int x, int y, int z) {
+    if (x < 0 || y < 0 || z < 0 || x >= g.dims[0] || y >= g.dims[1] || z >= g.dims[2]) return;
+    const std::size_t k = g.Index(x, y, z);
+    for (int item = g.start[k]; item < g.start[k + 1]; ++item) {
+      const int v = g.items[std::size_t(item)];
+      const Vec3<double> d = mesh_->positions[std::size_t(v)] - p;
+      const double d2 = glm::dot(d, d);
+      if (d2 < best2 || (d2 == best2 && v < nearest)) {
+        best2 = d2;
+        nearest = v;
+      }
+    }
+  };
+  const int maxRing = std::max({g.dims[0], g.dims[1], g.dims[2]});
+  for (int ring = 0; ring <= maxRing; ++ring) {
+    const int x0 = c.lo[0], y0 = c.lo[1], z0 = c.lo[2];
+    for (int dz = -ring; dz <= ring; ++dz) {
+      for (int dy = -ring; dy <= ring; ++dy) {
+        if (std::abs(dz) == ring || std::abs(dy) == ring) {
+          for (int dx = -ring; dx <= ring; ++dx) visit(x0 + dx, y0 + dy, z0 + dz);
+        } else {
+          visit(x0 - ring, y0 + dy, z0 + dz);
+          if (ring > 0) visit(x0 + ring, y0 + dy, z0 + dz);
+        }
+      }
+    }
+    const double reached = double(ring) * g.cell;
+    if (nearest >= 0 && best2 <= reached * reached) break;
+  }
+  UvHit hit;
+  if (nearest < 0) return hit;
+  hit.found = true;
+  hit.source = UvSource::Nearest;
+  hit.chart = mesh_->charts[std::size_t(nearest)];
+  const Vec2<double> uv = mesh_->uvs[std::size_t(nearest)];
+  hit.uv = {WrapU(uv.x, Period(hit.chart)), uv.y};
+  return hit;
+}
+
+}  // namespace fm

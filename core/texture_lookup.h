@@ -1,0 +1,157 @@
+#pragma once
+// The texture coordinate of a surface point from a textured object's advected samples (MATH.md
+// §7, the project's reconstruction): interpolated on the nearest intact triangle of the sample
+// mesh facing the same way, else blended from nearby samples with compactly supported weights
+// under chart, normal and seam guards. Host code; built once per frame and object, then queried
+// per pixel from any number of threads without allocating.
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+#include "texture.h"
+
+namespace fm {
+
+// Where a UvHit's coordinates came from.
+enum class UvSource {
+  None,      // empty mesh
+  Triangle,  // barycentric interpolation on an intact triangle
+  Samples,   // weighted blend of the samples of one chart within 2·spacing
+  Nearest    // no usable sample within 2·spacing: the nearest sample's coordinates
+};
+
+struct UvHit {
+  bool found = false;
+  UvSource source = UvSource::None;
+  Vec2<double> uv{0.0};  // u in [0, period) when the chart has a period
+  int chart = -1;
+  // Gradients of u (unwrapped) and v with respect to position along the surface: du = dUdP·dP
+  // for a step dP in the tangent plane. From the triangle, or a weighted least-squares fit of
+  // the blended samples; 0 where neither is known.
+  Vec3<double> dUdP{0.0}, dVdP{0.0};
+};
+
+// u moved by whole periods into [0, period); unchanged when period is 0.
+inline double WrapU(double u, double period) {
+  if (!(period > 0.0)) return u;
+  const double w = u - period * std::floor(u / period);
+  return w < period ? w : 0.0;  // a tiny negative u rounds up to the period itself
+}
+
+class UvLookup {
+ public:
+  UvLookup() = default;
+  explicit UvLookup(const TextureMesh& mesh) { Build(mesh); }
+  explicit UvLookup(TextureMesh&&) = delete;  // the lookup keeps a pointer to the mesh
+
+  // Indexes `mesh` (world coordinates), which must outlive the lookup and not change while it is
+  // used. A lookup built before keeps its storage, so a rebuild each frame allocates little.
+  void Build(const TextureMesh& mesh);
+  void Build(TextureMesh&&) = delete;
+
+  // The coordinates at surface point p with unit outward normal n: interpolated on the nearest
+  // triangle within 1.5·spacing that faces within 60° of n; else the (1 − d²/R²)² blend,
+  // R = 2·spacing, of the samples of the nearest sample's chart whose normals face within 73°
+  // of n (those without an intact triangle count as facing), u unwrapped next to the nearest
+  // one's; else the nearest sample's. Found unless the mesh has no finite vertex.
+  UvHit At(Vec3<double> p, Vec3<double> n) const;
+
+ private:
+  struct Triangle {
+    Vec3<double> a;       // the first vertex
+    Vec3<double> normal;  // unit, (b − a) × (c − a)
+    // In the plane, the barycentric coordinates of b and c are g1·(x − a) and g2·(x − a); each
+    // vertex lies heights[i] from the line of the opposite edge.
+    Vec3<double> g1, g2;
+    double heights[3];
+    int v[3];
+  };
+  struct CellRange {
+    int lo[3], hi[3];  // inclusive; empty when lo[0] > hi[0]
+    bool Empty() const { return lo[0] > hi[0]; }
+  };
+  // A uniform grid of cubes over a box, each cell listing items in increasing index order (cell
+  // k holds items[start[k]] to items[start[k + 1] − 1]).
+  struct Grid {
+    Vec3<double> origin{0.0};
+    double cell = 1.0;
+    int dims[3] = {0, 0, 0};
+    std::vector<int> start, items;
+
+    void Fit(Vec3<double> lo, Vec3<double> hi, double cellSize);
+    // The cells meeting the box, in a grid `split` times finer.
+    CellRange Cells(Vec3<double> lo, Vec3<double> hi, int split = 1) const;
+    std::size_t Index(int x, int y, int z) const {
+      return (std::size_t(z) * std::size_t(dims[1]) + std::size_t(y)) * std::size_t(dims[0]) +
+             std::size_t(x);
+    }
+    std::size_t Count() const { return std::size_t(dims[0]) * std::size_t(dims[1]) * dims[2]; }
+  };
+  // Triangles in cells kSplit times finer than the vertex grid's, stored only in blocks of
+  // kSplit³ under the vertex cells some triangle reaches: fine cells without the memory of a
+  // fine grid over the whole box.
+  static constexpr int kSplit = 4;
+  static constexpr int kBlock = kSplit * kSplit * kSplit;
+  struct TriangleCells {
+    std::vector<int> blockOf;       // per vertex-grid cell: its block, or −1
+    std::vector<int> start, items;  // per fine cell of the blocks, as Grid's
+  };
+  // Calls visit(k) with the index k in TriangleCells::start of every fine cell in `r` whose
+  // vertex cell has a block.
+  template <class Visit>
+  void ForEachFineCell(const CellRange& r, const Visit& visit) const {
+    for (int cz = r.lo[2] / kSplit; cz <= r.hi[2] / kSplit; ++cz)
+      for (int cy = r.lo[1] / kSplit; cy <= r.hi[1] / kSplit; ++cy)
+        for (int cx = r.lo[0] / kSplit; cx <= r.hi[0] / kSplit; ++cx) {
+          const int b = triangleCells_.blockOf[vertexGrid_.Index(cx, cy, cz)];
+          if (b < 0) continue;
+          const int x0 = std::max(r.lo[0] - cx * kSplit, 0);
+          const int x1 = std::min(r.hi[0] - cx * kSplit, kSplit - 1);
+          const int y0 = std::max(r.lo[1] - cy * kSplit, 0);
+          const int y1 = std::min(r.hi[1] - cy * kSplit, kSplit - 1);
+          const int z0 = std::max(r.lo[2] - cz * kSplit, 0);
+          const int z1 = std::min(r.hi[2] - cz * kSplit, kSplit - 1);
+          const std::size_t base = std::size_t(b) * kBlock;
+          for (int z = z0; z <= z1; ++z)
+            for (int y = y0; y <= y1; ++y)
+              for (int x = x0; x <= x1; ++x)
+                visit(base + std::size_t((z * kSplit + y) * kSplit + x));
+        }
+  }
+
+  // The index in TriangleCells::start of fine cell (x, y, z), whose vertex cell has a block.
+  std::size_t FineCell(int x, int y, int z) const {
+    const int b = triangleCells_.blockOf[vertexGrid_.Index(x / kSplit, y / kSplit, z / kSplit)];
+    return std::size_t(b) * kBlock +
+           std::size_t(((z % kSplit) * kSplit + y % kSplit) * kSplit + x % kSplit);
+  }
+  template <class Visit>
+  void ForEachCellOfTriangle(int t, const Visit& visit) const;
+  void FillVertices();
+  void FillTriangles();
+  double Period(int chart) const;
+  bool NormalAgrees(int vertex, Vec3<double> n) const;
+  // The nearest triangle facing n among those listed in the fine cells `cells`, strictly within
+  // `limit`, or −1.
+  int NearestTriangle(const CellRange& cells, Vec3<double> p, Vec3<double> n, double limit,
+                      Vec3<double>& barycentric) const;
+  UvHit FromTriangle(int t, Vec3<double> barycentric) const;
+  UvHit FromSamples(Vec3<double> p, Vec3<double> n) const;
+  UvHit FromNearest(Vec3<double> p) const;
+
+  const TextureMesh* mesh_ = nullptr;
+  std::vector<char> usable_;                 // per vertex: finite, with uv and chart
+  std::vector<Vec3<double>> vertexNormals_;  // unit, area-weighted; 0 without an intact triangle
+  std::vector<Triangle> triangles_;          // the intact, non-degenerate ones
+  std::vector<CellRange> ranges_;            // per triangle: its fine cells (while building)
+
+  double reach_ = 0.0, radius_ = 0.0;
+  // Vertices by position, in cells about 2·spacing wide; triangles by their boxes grown by near_
+  // (a tenth of the spacing) in the fine cells, so that p's own fine cell lists every triangle
+  // within near_ of p, which settles nearly every query.
+  double near_ = 0.0;
+  Grid vertexGrid_;
+  TriangleCells triangleCells_;
+};
+
+}  // namespace fm

@@ -1,0 +1,26 @@
+#pragma once
+// The texture pass: after the geometry of a frame is rendered, the pixels of textured objects
+// (SceneData::textured) get their (u, v) from the object's advected samples (core/texture_lookup.h)
+// and their colour from the object's texture, and are shaded again with that colour in place of
+// the material's. Runs on the CPU whatever rendered the geometry; every pixel is independent, so
+// the result does not depend on the thread count.
+#include "core/scene.h"
+#include "render_cpu/frame.h"
+
+namespace fm {
+
+// `scene` is the scene at the frame's size (SizedScene). `frame` must hold depth, normal and
+// object ids; its uv buffer is filled (2 per pixel: u wrapped into [0, period), v; 0 where no
+// textured object was hit) and the RGBA of textured pixels replaced (alpha 1). The colour of a
+// textured pixel is the texture's linear RGB (decoded from sRGB where the file says so, or says
+// nothing and stores integers) shaded with the object's material, the texture standing in for
+// the material colour. Image textures are read once per process through OpenImageIO's
+// TextureSystem (re-read when the file changes) and filtered trilinearly with the pixel's
+// footprint on the surface (ray differentials); u wraps; v clamps on an angular chart whose v
+// stays in [0, 1] (a sphere's, ending at the poles) and wraps otherwise. Nothing is done, and
+// nothing needed, when the scene has no textured object. Throws IoError naming the file when an
+// image cannot be read, ValueError when `frame` lacks a buffer it needs or a textured entry names
+// no object; both are checked before any pixel changes. `threads` as RenderSettings::threads.
+void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads = 0);
+
+}  // namespace fm

@@ -1,0 +1,371 @@
+#include "core/texture_lookup.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include "core/polygonize.h"
+
+namespace fm {
+namespace {
+
+// A flat sheet of nx × ny vertices spaced h apart in x and y from `origin`, two triangles per
+// square, facing +z (or −z when `down`), every vertex in `chart` with uv = uvOf(position).
+void AddSheet(TextureMesh& mesh, Vec3<double> origin, int nx, int ny, double h, int chart,
+              bool down, const std::function<Vec2<double>(Vec3<double>)>& uvOf) {
+  const int first = int(mesh.positions.size());
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const Vec3<double> p = origin + Vec3<double>(i * h, j * h, 0.0);
+      mesh.positions.push_back(p);
+      mesh.uvs.push_back(uvOf(p));
+      mesh.charts.push_back(chart);
+    }
+  auto at = [&](int i, int j) { return first + j * nx + i; };
+  for (int j = 0; j + 1 < ny; ++j)
+    for (int i = 0; i + 1 < nx; ++i) {
+      const int a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+      if (down) {
+        mesh.triangles.push_back({a, c, b});
+        mesh.triangles.push_back({a, d, c});
+      } else {
+        mesh.triangles.push_back({a, b, c});
+        mesh.triangles.push_back({a, c, d});
+      }
+    }
+}
+
+const Vec3<double> kUp(0.0, 0.0, 1.0);
+
+// The blend FromSamples must give where no triangle is used, by brute force: the nearest sample
+// within R = 2·spacing picks chart and reference u; weights (1 − d²/R²)² over that chart.
+Vec2<double> BruteForceBlend(const TextureMesh& mesh, Vec3<double> p,
+                             const std::function<bool(int)>& accepted) {
+  const double r = 2.0 * mesh.spacing;
+  int nearest = -1;
+  double best = r;
+  for (int v = 0; v < int(mesh.positions.size()); ++v) {
+    const double d = glm::length(mesh.positions[v] - p);
+    if (d < best && accepted(v)) {
+      best = d;
+      nearest = v;
+    }
+  }
+  EXPECT_GE(nearest, 0);
+  const int chart = mesh.charts[nearest];
+  const double period = mesh.uPeriods[chart];
+  const Vec2<double> ref = mesh.uvs[nearest];
+  double sw = 0, su = 0, sv = 0;
+  for (int v = 0; v < int(mesh.positions.size()); ++v) {
+    const double d = glm::length(mesh.positions[v] - p);
+    if (!(d < r) || mesh.charts[v] != chart || !accepted(v)) continue;
+    const double w = (1 - d * d / (r * r)) * (1 - d * d / (r * r));
+    double u = mesh.uvs[v].x;
+    if (period > 0) u -= period * std::round((u - ref.x) / period);
+    sw += w;
+    su += w * u;
+    sv += w * mesh.uvs[v].y;
+  }
+  double u = su / sw;
+  if (period > 0) u -= period * std::floor(u / period);
+  return {u, sv / sw};
+}
+
+TEST(UvLookup, EmptyMeshFindsNothing) {
+  const TextureMesh empty;
+  const UvLookup lookup(empty);
+  EXPECT_FALSE(lookup.At({0, 0, 0}, kUp).found);
+  TextureMesh nonFinite;
+  nonFinite.positions = {Vec3<double>(std::nan(""), 0.0, 0.0)};
+  nonFinite.uvs = {Vec2<double>(0.5)};
+  nonFinite.charts = {0};
+  EXPECT_FALSE(UvLookup(nonFinite).At({0, 0, 0}, kUp).found);
+}
+
+TEST(UvLookup, PlanarChartInterpolatesExactly) {
+  TextureMesh mesh;
+  mesh.spacing = 0.1;
+  mesh.uPeriods = {0.0};
+  AddSheet(mesh, {0, 0, 0}, 11, 11, 0.1, 0, false,
+           [](Vec3<double> p) { return Vec2<double>(p.x, p.y); });
+  const UvLookup lookup(mesh);
+  for (const Vec3<double> p : {Vec3<double>(0.234, 0.567, 0.0), Vec3<double>(0.5, 0.5, 0.0),
+                               Vec3<double>(0.91, 0.07, 0.03), Vec3<double>(0.33, 0.77, -0.04)}) {
+    const UvHit hit = lookup.At(p, kUp);
+    ASSERT_TRUE(hit.found);
+    EXPECT_EQ(hit.source, UvSource::Triangle);
+    EXPECT_EQ(hit.chart, 0);
+    // The point of the sheet nearest p is (x, y, 0), whose uv is (x, y).
+    EXPECT_NEAR(hit.uv.x, p.x, 1e-14);
+    EXPECT_NEAR(hit.uv.y, p.y, 1e-14);
+    EXPECT_NEAR(hit.dUdP.x, 1.0, 1e-12);
+    EXPECT_NEAR(hit.dUdP.y, 0.0, 1e-12);
+    EXPECT_NEAR(hit.dUdP.z, 0.0, 1e-12);
+    EXPECT_NEAR(hit.dVdP.x, 0.0, 1e-12);
+    EXPECT_NEAR(hit.dVdP.y, 1.0, 1e-12);
+  }
+  // Beyond the edge but within reach: the edge's coordinates; beyond reach, the samples.
+  EXPECT_EQ(lookup.At({1.1, 0.5, 0.0}, kUp).source, UvSource::Triangle);
+  EXPECT_NEAR(lookup.At({1.1, 0.5, 0.0}, kUp).uv.x, 1.0, 1e-14);
+  EXPECT_EQ(lookup.At({1.17, 0.5, 0.0}, kUp).source, UvSource::Samples);
+}
+
+TEST(UvLookup, PlanarChartFarFromTheOrigin) {
+  const Vec3<double> origin(1.0e4, -3.0e3, 50.0);
+  TextureMesh mesh;
+  mesh.spacing = 0.01;
+  mesh.uPeriods = {0.0};
+  AddSheet(mesh, origin, 21, 21, 0.01, 0, false,
+           [&](Vec3<double> p) { return Vec2<double>(p.x - origin.x, p.y - origin.y); });
+  const UvLookup lookup(mesh);
+  const UvHit hit = lookup.At(origin + Vec3<double>(0.1234, 0.0567, 0.0), kUp);
+  ASSERT_EQ(hit.source, UvSource::Triangle);
+  EXPECT_NEAR(hit.uv.x, 0.1234, 1e-9);
+  EXPECT_NEAR(hit.uv.y, 0.0567, 1e-9);
+  EXPECT_NEAR(hit.dUdP.x, 1.0, 1e-7);
+}
+
+TEST(UvLookup, FacingAwayFromEveryTriangleFallsBackToSamples) {
+  TextureMesh mesh;
+  mesh.spacing = 0.1;
+  mesh.uPeriods = {0.0};
+  AddSheet(mesh, {0, 0, 0}, 11, 11, 0.1, 0, false,
+           [](Vec3<double> p) { return Vec2<double>(p.x, p.y); });
+  const UvLookup lookup(mesh);
+  // Every vertex normal is +z, so with n = −z no sample passes the guard: the nearest one.
+  const UvHit hit = lookup.At({0.52, 0.31, 0.0}, -kUp);
+  EXPECT_EQ(hit.source, UvSource::Nearest);
+  EXPECT_NEAR(hit.uv.x, 0.5, 1e-15);
+  EXPECT_NEAR(hit.uv.y, 0.3, 1e-15);
+}
+
+TEST(UvLookup, FarPointTakesTheNearestSample) {
+  TextureMesh mesh;
+  mesh.spacing = 0.1;
+  mesh.uPeriods = {0.0};
+  AddSheet(mesh, {0, 0, 0}, 11, 11, 0.1, 0, false,
+           [](Vec3<double> p) { return Vec2<double>(p.x, p.y); });
+  const UvLookup lookup(mesh);
+  for (const Vec3<double> p : {Vec3<double>(7.0, 0.64, 3.0), Vec3<double>(-40.0, -2.0, 0.0),
+                               Vec3<double>(0.26, 0.81, 0.5)}) {
+    const UvHit hit = lookup.At(p, kUp);
+    EXPECT_EQ(hit.source, UvSource::Nearest);
+    int nearest = 0;
+    for (int v = 1; v < int(mesh.positions.size()); ++v)
+      if (glm::length(mesh.positions[v] - p) < glm::length(mesh.positions[nearest] - p))
+        nearest = v;
+    EXPECT_EQ(hit.uv, mesh.uvs[nearest]) << p.x << " " << p.y << " " << p.z;
+  }
+}
+
+// u = 0.9, 0.91, …, 0.99, then 0.01, …, 0.1 along x (period 1); v = y.
+TextureMesh SeamStrip() {
+  TextureMesh mesh;
+  mesh.spacing = 0.1;
+  mesh.uPeriods = {1.0};
+  AddSheet(mesh, {0, 0, 0}, 20, 2, 0.1, 0, false, [](Vec3<double> p) {
+    const int k = int(std::lround(p.x / 0.1));
+    return Vec2<double>(k < 10 ? 0.9 + 0.01 * k : 0.01 * (k - 9), p.y);
+  });
+  return mesh;
+}
+
+void ExpectNoSeamBlend(const UvLookup& lookup, UvSource source) {
+  for (int s = 0; s <= 190; ++s) {
+    const UvHit hit = lookup.At({0.01 * s, 0.05, 0.0}, kUp);
+    ASSERT_TRUE(hit.found);
+    EXPECT_EQ(hit.source, source);
+    EXPECT_FALSE(hit.uv.x > 0.2 && hit.uv.x < 0.8) << "x " << 0.01 * s << " u " << hit.uv.x;
+    EXPECT_GE(hit.uv.x, 0.0);
+    EXPECT_LT(hit.uv.x, 1.0);
+  }
+  // Midway between u = 0.99 and u = 0.01: u = 1 ≡ 0.
+  const double u = lookup.At({0.95, 0.05, 0.0}, kUp).uv.x;
+  EXPECT_LT(std::min(u, 1.0 - u), 1e-12) << u;
+}
+
+TEST(UvLookup, SeamIsInterpolatedThroughNotAcross) {
+  const TextureMesh mesh = SeamStrip();
+  const UvLookup lookup(mesh);
+  ExpectNoSeamBlend(lookup, UvSource::Triangle);
+  // Away from the seam the strip interpolates linearly: u(x) = 0.9 + 0.1 x.
+  EXPECT_NEAR(lookup.At({0.37, 0.05, 0.0}, kUp).uv.x, 0.937, 1e-14);
+  EXPECT_NEAR(lookup.At({1.37, 0.05, 0.0}, kUp).uv.x, 0.047, 1e-14);
+  // The gradient across the seam is the unwrapped one: 0.2 per unit of x, not −9.8.
+  EXPECT_NEAR(lookup.At({0.95, 0.05, 0.0}, kUp).dUdP.x, 0.2, 1e-12);
+}
+
+TEST(UvLookup, SeamGuardHoldsWithoutTriangles) {
+  TextureMesh mesh = SeamStrip();
+  mesh.triangles.clear();
+  const UvLookup lookup(mesh);
+  ExpectNoSeamBlend(lookup, UvSource::Samples);
+  for (const double x : {0.37, 0.95, 1.0, 1.52}) {
+    const Vec3<double> p(x, 0.05, 0.0);
+    const Vec2<double> expected = BruteForceBlend(mesh, p, [](int) { return true; });
+    const UvHit hit = lookup.At(p, kUp);
+    EXPECT_NEAR(Unwrap(hit.uv.x, expected.x, 1.0), expected.x, 1e-12) << x;
+    EXPECT_NEAR(hit.uv.y, expected.y, 1e-12) << x;
+  }
+  // Where u = 0.9 + 0.1 x and v = y are linear in the samples, the least-squares gradient is
+  // exact.
+  const UvHit hit = lookup.At({0.52, 0.05, 0.0}, kUp);
+  EXPECT_NEAR(hit.dUdP.x, 0.1, 1e-12);
+  EXPECT_NEAR(hit.dUdP.y, 0.0, 1e-12);
+  EXPECT_NEAR(hit.dVdP.x, 0.0, 1e-12);
+  EXPECT_NEAR(hit.dVdP.y, 1.0, 1e-12);
+}
+
+// Chart 0 covers x in [−1, 0.1], chart 1 x in [−0.1, 1], both in the plane z = 0.
+TextureMesh TwoCharts() {
+  TextureMesh mesh;
+  mesh.spacing = 0.05;
+  mesh.uPeriods = {1.0, 0.0};
+  AddSheet(mesh, {-1.0, 0.0, 0.0}, 23, 11, 0.05, 0, false,
+           [](Vec3<double>) { return Vec2<double>(0.1, 0.1); });
+  AddSheet(mesh, {-0.1, 0.0, 0.0}, 23, 11, 0.05, 1, false,
+           [](Vec3<double>) { return Vec2<double>(0.9, 0.9); });
+  return mesh;
+}
+
+void ExpectOneChartOnly(const UvLookup& lookup) {
+  for (int s = -100; s <= 100; ++s) {
+    for (const double y : {0.0, 0.13, 0.25}) {
+      const UvHit hit = lookup.At({0.005 * s, y, 0.0}, kUp);
+      ASSERT_TRUE(hit.found);
+      const Vec2<double> own = hit.chart == 0 ? Vec2<double>(0.1) : Vec2<double>(0.9);
+      EXPECT_NEAR(hit.uv.x, own.x, 1e-15) << "x " << 0.005 * s;
+      EXPECT_NEAR(hit.uv.y, own.y, 1e-15) << "x " << 0.005 * s;
+    }
+  }
+  EXPECT_EQ(lookup.At({-0.5, 0.2, 0.0}, kUp).chart, 0);
+  EXPECT_EQ(lookup.At({0.5, 0.2, 0.0}, kUp).chart, 1);
+}
+
+TEST(UvLookup, ChartsNeverBlend) {
+  const TextureMesh mesh = TwoCharts();
+  ExpectOneChartOnly(UvLookup(mesh));
+}
+
+TEST(UvLookup, ChartsNeverBlendWithoutTriangles) {
+  TextureMesh mesh = TwoCharts();
+  mesh.triangles.clear();
+  const UvLookup lookup(mesh);
+  EXPECT_EQ(lookup.At({0.0, 0.2, 0.0}, kUp).source, UvSource::Samples);
+  ExpectOneChartOnly(lookup);
+}
+
+// Sheet A at z = 0 facing +z with uv = (x, y); sheet B 0.1·spacing below facing −z with
+// uv = (x + 0.5, y + 3). One chart, so only the normals tell them apart.
+TextureMesh ThinSheet() {
+  TextureMesh mesh;
+  mesh.spacing = 0.1;
+  mesh.uPeriods = {0.0};
+  AddSheet(mesh, {0, 0, 0}, 11, 11, 0.1, 0, false,
+           [](Vec3<double> p) { return Vec2<double>(p.x, p.y); });
+  AddSheet(mesh, {0, 0, -0.01}, 11, 11, 0.1, 0, true,
+           [](Vec3<double> p) { return Vec2<double>(p.x + 0.5, p.y + 3.0); });
+  return mesh;
+}
+
+TEST(UvLookup, ThinSheetResolvesByNormal) {
+  const TextureMesh mesh = ThinSheet();
+  const UvLookup lookup(mesh);
+  for (const double z : {0.0, -0.005, -0.01}) {
+    const UvHit top = lookup.At({0.43, 0.61, z}, kUp);
+    EXPECT_NEAR(top.uv.x, 0.43, 1e-14);
+    EXPECT_NEAR(top.uv.y, 0.61, 1e-14);
+    const UvHit bottom = lookup.At({0.43, 0.61, z}, -kUp);
+    EXPECT_NEAR(bottom.uv.x, 0.93, 1e-14);
+    EXPECT_NEAR(bottom.uv.y, 3.61, 1e-14);
+  }
+}
+
+TEST(UvLookup, ThinSheetTornOnOneSideKeepsItsOwnSamples) {
+  TextureMesh mesh = ThinSheet();
+  const int sheetVertices = 11 * 11;
+  // A's triangles gone: its samples have no normal, B's face −z and fail the guard for +z.
+  mesh.triangles.erase(mesh.triangles.begin(), mesh.triangles.begin() + 200);
+  const UvLookup lookup(mesh);
+  const Vec3<double> p(0.43, 0.61, 0.0);
+  const UvHit top = lookup.At(p, kUp);
+  EXPECT_EQ(top.source, UvSource::Samples);
+  const Vec2<double> expected = BruteForceBlend(mesh, p, [&](int v) { return v < sheetVertices; });
+  EXPECT_NEAR(top.uv.x, expected.x, 1e-12);
+  EXPECT_NEAR(top.uv.y, expected.y, 1e-12);
+  EXPECT_LT(top.uv.y, 1.0);  // nothing of B's v ≥ 3
+  // B is intact: it answers for −z.
+  const UvHit bottom = lookup.At(p, -kUp);
+  EXPECT_EQ(bottom.source, UvSource::Triangle);
+  EXPECT_NEAR(bottom.uv.x, 0.93, 1e-14);
+}
+
+TEST(UvLookup, SphereFollowsTheSphericalChart) {
+  const Chart chart;  // spherical about the origin, scale 1
+  TriangleMesh sphere = Polygonize([](Vec3<double> p) { return 1.0 - glm::dot(p, p); },
+                                   {Vec3<double>(-1.2), Vec3<double>(1.2)}, 0.1);
+  TextureMesh mesh;
+  mesh.spacing = 0.1;
+  mesh.uPeriods = {chart.UPeriod()};
+  for (const Vec3<double>& v : sphere.vertices) {
+    const Vec3<double> p = glm::normalize(v);
+    mesh.positions.push_back(p);
+    mesh.uvs.push_back(ChartUv(chart, p));
+    mesh.charts.push_back(0);
+  }
+  mesh.triangles = sphere.triangles;
+  const UvLookup lookup(mesh);
+
+  std::mt19937 rng(7);
+  std::normal_distribution<double> gauss;
+  int checked = 0;
+  double gradientError = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const Vec3<double> p = glm::normalize(Vec3<double>(gauss(rng), gauss(rng), gauss(rng)));
+    const double sinTheta = std::hypot(p.x, p.y);
+    if (sinTheta < 0.3) continue;  // u is singular at the poles
+    const UvHit hit = lookup.At(p, p);
+    ASSERT_EQ(hit.source, UvSource::Triangle);
+    const Vec2<double> expected = ChartUv(chart, p);
+    // As arc lengths on the unit sphere: a step in u moves 2π sinθ, one in v moves π. Linear
+    // interpolation over the polygonizer's triangles (side ≤ 0.1, some slivers) stays within
+    // 1% of a side.
+    EXPECT_NEAR((Unwrap(hit.uv.x, expected.x, 1.0) - expected.x) * kTwoPi * sinTheta, 0.0, 8e-3)
+        << p.x << " " << p.y << " " << p.z;
+    EXPECT_NEAR((hit.uv.y - expected.y) * 0.5 * kTwoPi, 0.0, 8e-3);
+    EXPECT_GE(hit.uv.x, 0.0);
+    EXPECT_LT(hit.uv.x, 1.0);
+    // ∇u = (−y, x, 0) / (2π (x² + y²)). A sliver's gradient can be off by half; on average the
+    // triangles' gradients are close.
+    const Vec3<double> gradient = Vec3<double>(-p.y, p.x, 0.0) / (kTwoPi * sinTheta * sinTheta);
+    const double error = glm::length(hit.dUdP - gradient) / glm::length(gradient);
+    EXPECT_LT(error, 0.6);
+    gradientError += error;
+    ++checked;
+  }
+  EXPECT_LT(gradientError / checked, 0.1);
+  EXPECT_GT(checked, 1500);
+}
+
+TEST(UvLookup, RebuildAnswersAsAFreshLookup) {
+  TextureMesh seam = SeamStrip(), charts = TwoCharts();
+  UvLookup reused(charts);
+  reused.Build(seam);
+  const UvLookup fresh(seam);
+  for (int s = 0; s <= 190; s += 7) {
+    const Vec3<double> p(0.01 * s, 0.05, 0.001 * (s % 5));
+    const UvHit a = reused.At(p, kUp), b = fresh.At(p, kUp);
+    EXPECT_EQ(a.uv, b.uv);
+    EXPECT_EQ(a.dUdP, b.dUdP);
+    EXPECT_EQ(a.source, b.source);
+  }
+  // And back to a smaller mesh, whose cells are fewer.
+  reused.Build(charts);
+  EXPECT_EQ(reused.At({0.5, 0.2, 0.0}, kUp).uv, Vec2<double>(0.9));
+}
+
+}  // namespace
+}  // namespace fm
