@@ -1,6 +1,7 @@
 #include "anim/advection.h"
 
 #include <algorithm>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <thread>
@@ -27,6 +28,8 @@ void ValidateSettings(const AdvectionSettings& s) {
     fail("splitRatio must be finite and above 1, got " + std::to_string(s.splitRatio));
   if (!(s.splitRatio < s.tearRatio && IsFinite(s.tearRatio)))
     fail("tearRatio must be finite and above splitRatio, got " + std::to_string(s.tearRatio));
+  if (!(s.maxGrowth >= 1.0))
+    fail("maxGrowth must be at least 1, got " + std::to_string(s.maxGrowth));
   if (s.projectionSteps < 1)
     fail("projectionSteps must be at least 1, got " + std::to_string(s.projectionSteps));
   if (s.threads < 0)
@@ -548,12 +551,13 @@ class MeshEditor {
  public:
   MeshEditor(SampleSet& s, std::vector<int>& twins, const EditBufferRefs& buffers,
              const AdvectionFrame& frame, const AdvectionSettings& settings, double tolerance,
-             bool hasLoose)
+             size_t sampleLimit, bool hasLoose)
       : s_(s),
         twins_(twins),
         form_(Prepare(frame)),
         settings_(settings),
         tolerance_(tolerance),
+        sampleLimit_(sampleLimit),
         hasLoose_(hasLoose),
         dead_(buffers.dead),
         dirtyMark_(buffers.dirtyMark),
@@ -799,7 +803,7 @@ class MeshEditor {
     const int steps = Max(settings_.projectionSteps, 16);
     for (const EdgeCandidate& c : edges) {
       if (!Current(c)) continue;
-      if (c.length2 > tear2_ || !Splittable(c.h)) {
+      if (c.length2 > tear2_ || !Splittable(c.h) || s_.positions.size() >= sampleLimit_) {
         Tear(c.h);
         ++edits_.tears;
         continue;
@@ -1088,6 +1092,7 @@ class MeshEditor {
   const Form form_;
   const AdvectionSettings& settings_;
   double tolerance_;
+  size_t sampleLimit_;
   double split2_, tear2_, merge2_;
   bool hasLoose_;
   bool tore_ = false;
@@ -1191,12 +1196,14 @@ Advection::Advection(const AdvectionFrame& first, const ChartSpec& spec,
   // coordinates rather than averages.
   ResetAttributes();
   lastEdits_ = {};
+  sampleLimit_ = size_t(Min(settings.maxGrowth * double(samples_.positions.size()), 1e18));
 }
 
 bool Advection::MaintainMesh(const AdvectionFrame& frame, int passes) {
   const EditBufferRefs buffers{buffers_.dead,  buffers_.dirtyMark, buffers_.used,
                                buffers_.dirty, buffers_.newIndex,  buffers_.newTriangle};
-  MeshEditor editor(samples_, twins_, buffers, frame, settings_, Tolerance(frame, seedSize_),
+  const size_t limit = sampleLimit_ > 0 ? sampleLimit_ : std::numeric_limits<size_t>::max();
+  MeshEditor editor(samples_, twins_, buffers, frame, settings_, Tolerance(frame, seedSize_), limit,
                     hasLoose_);
   const bool changed = editor.Run(passes);
   hasLoose_ = editor.HasLoose();

@@ -81,6 +81,10 @@ struct AdvectionSettings {
   // An edge longer than tearRatio · spacing, or whose midpoint does not project back onto the
   // surface near the edge, tears: its triangles leave the mesh, their samples stay.
   double tearRatio = 6.0;
+  // A field that tears the surface apart faster than splits can follow (jitter of several
+  // spacings per frame over features of about one) would otherwise multiply the samples every
+  // frame: once there are maxGrowth times as many as were seeded, long edges tear instead.
+  double maxGrowth = 16.0;
   int projectionSteps = 8;  // Newton steps per sample per frame
   int threads = 0;          // 0: one per hardware thread; the result does not depend on it
 };
@@ -151,8 +155,9 @@ class Advection {
   // on a boundary. Kept through every edit, so a frame whose edges all keep the spacing costs one
   // pass over the triangles.
   std::vector<int> twins_;
-  double seedSize_ = 1.0;  // largest extent of the first frame's bounds
-  bool hasLoose_ = false;  // some sample is in no triangle: check it for crowding each frame
+  double seedSize_ = 1.0;   // largest extent of the first frame's bounds
+  size_t sampleLimit_ = 0;  // maxGrowth times the seeded count (none while seeding)
+  bool hasLoose_ = false;   // some sample is in no triangle: check it for crowding each frame
   EditBuffers buffers_;
   MeshEdits lastEdits_;
   int frames_ = 0;

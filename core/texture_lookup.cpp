@@ -118,6 +118,10 @@ void FillCells(std::size_t cells, std::vector<int>& start, std::vector<int>& ite
 }
 
 void UvLookup::Build(const TextureMesh& mesh) {
+  Build(mesh, Vec3<double>(-Infinity<double>()), Vec3<double>(Infinity<double>()));
+}
+
+void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double> queryHi) {
   mesh_ = &mesh;
   const int n = int(mesh.positions.size());
   usable_.assign(mesh.positions.size(), 0);
@@ -142,6 +146,17 @@ void UvLookup::Build(const TextureMesh& mesh) {
   radius_ = 2.0 * spacing;
   vertexGrid_.Fit(lo - Vec3<double>(radius_), hi + Vec3<double>(radius_), 2.0 * spacing);
   near_ = 0.2 * vertexGrid_.cell / kSplit;  // a tenth of the spacing unless the grid had to grow
+  // At looks in the fine cells meeting p ± (limit − near_), limit ≤ reach_; Cells is monotone in
+  // its bounds, so those of every p in the query box lie in these (a cell more each side spares
+  // the argument any rounding).
+  const Vec3<double> grow(reach_ - near_);
+  window_ = vertexGrid_.Cells(queryLo - grow, queryHi + grow, kSplit);
+  if (!window_.Empty()) {
+    for (int a = 0; a < 3; ++a) {
+      window_.lo[a] = std::max(window_.lo[a] - 1, 0);
+      window_.hi[a] = std::min(window_.hi[a] + 1, vertexGrid_.dims[a] * kSplit - 1);
+    }
+  }
 
   // Intact triangles and the area-weighted vertex normals they give.
   for (const auto& t : mesh.triangles) {
@@ -218,9 +233,14 @@ void UvLookup::FillTriangles() {
     const int* v = triangles_[t].v;
     const Vec3<double> a = positions[std::size_t(v[0])], b = positions[std::size_t(v[1])],
                        c = positions[std::size_t(v[2])];
-    const CellRange r =
-        vertexGrid_.Cells(glm::min(a, glm::min(b, c)) - Vec3<double>(near_),
-                          glm::max(a, glm::max(b, c)) + Vec3<double>(near_), kSplit);
+    CellRange r = vertexGrid_.Cells(glm::min(a, glm::min(b, c)) - Vec3<double>(near_),
+                                    glm::max(a, glm::max(b, c)) + Vec3<double>(near_), kSplit);
+    // Cells no query visits need not list the triangle: the lists of the others are unchanged.
+    for (int k = 0; k < 3 && !r.Empty(); ++k) {
+      r.lo[k] = std::max(r.lo[k], window_.lo[k]);
+      r.hi[k] = std::min(r.hi[k], window_.hi[k]);
+      if (r.lo[k] > r.hi[k] || window_.Empty()) r = CellRange{{1, 0, 0}, {0, 0, 0}};
+    }
     ranges_[t] = r;
     if (r.Empty()) continue;
     for (int z = r.lo[2] / kSplit; z <= r.hi[2] / kSplit; ++z)

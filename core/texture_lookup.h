@@ -48,6 +48,12 @@ class UvLookup {
   // used. A lookup built before keeps its storage, so a rebuild each frame allocates little.
   void Build(const TextureMesh& mesh);
   void Build(TextureMesh&&) = delete;
+  // The same, for queries at points within the box [queryLo, queryHi] only: triangles are indexed
+  // only where such a query looks for them (a frame's visible hit points need a fraction of the
+  // mesh), and At answers bit for bit as after Build(mesh) for every p in the box. Outside the
+  // box At may miss triangles.
+  void Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double> queryHi);
+  void Build(TextureMesh&&, Vec3<double>, Vec3<double>) = delete;
 
   // The coordinates at surface point p with unit outward normal n: interpolated on the nearest
   // triangle within 1.5·spacing that faces within 60° of n; else the (1 − d²/R²)² blend,
@@ -144,6 +150,7 @@ class UvLookup {
   std::vector<Vec3<double>> vertexNormals_;  // unit, area-weighted; 0 without an intact triangle
   std::vector<Triangle> triangles_;          // the intact, non-degenerate ones
   std::vector<CellRange> ranges_;            // per triangle: its fine cells (while building)
+  CellRange window_;                         // the fine cells queries in the query box visit
 
   double reach_ = 0.0, radius_ = 0.0;
   // Vertices by position, in cells about 2·spacing wide; triangles by their boxes grown by near_

@@ -5,8 +5,6 @@
 #include <OpenImageIO/texture.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
 #include <atomic>
 #include <cmath>
 #include <exception>
@@ -156,9 +154,10 @@ struct Target {
 
   Target(const TexturedObject& t, const MaterialView<double>& m) : textured(&t), material(m) {}
 
-  void Build() {
+  // Queries will be at points in [queryLo, queryHi] only.
+  void Build(Vec3<double> queryLo, Vec3<double> queryHi) {
     lookup = Lookups().Take();
-    lookup->Build(textured->mesh);
+    lookup->Build(textured->mesh, queryLo, queryHi);
     const TextureMesh& mesh = textured->mesh;
     clampV.assign(mesh.uPeriods.size(), 1);
     for (std::size_t c = 0; c < mesh.uPeriods.size(); ++c)
@@ -188,6 +187,22 @@ Vec3<double> OnTangentPlane(const Ray<double>& ray, Vec3<double> p, Vec3<double>
   const double t = glm::dot(p - ray.origin, n) / along;
   if (!(t > 0.0) || !IsFinite(t)) return Vec3<double>(0.0);
   return ray.origin + t * ray.direction - p;
+}
+
+// The surface point and unit normal the geometry left at pixel (i, j), and the pixel's ray; false
+// where depth or normal is unusable. What the lookup is asked and what its query box is made of.
+bool HitAt(const CameraView<double>& camera, const FrameBuffers& frame, int i, int j,
+           std::size_t idx, Ray<double>& ray, Vec3<double>& p, Vec3<double>& n) {
+  const double depth = frame.depth[idx];
+  if (!IsFinite(depth)) return false;
+  const float* nf = &frame.normal[idx * 3];
+  n = Vec3<double>(nf[0], nf[1], nf[2]);
+  const double length = glm::length(n);
+  if (!(length > 0.0) || !IsFinite(length)) return false;
+  n /= length;
+  ray = CameraRay(camera, i, j);
+  p = ray.origin + depth * ray.direction;
+  return true;
 }
 
 // Runs `work` on `count` threads (the caller's among them) and rethrows the first exception any
@@ -220,7 +235,6 @@ void CheckSize(std::size_t size, std::size_t expected, const char* name) {
 }  // namespace
 
 void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads) {
-  auto T0 = std::chrono::steady_clock::now(); auto ms=[&]{return std::chrono::duration<double,std::milli>(std::chrono::steady_clock::now()-T0).count();};
   if (scene.textured.empty()) return;
   if (threads < 0) throw ValueError("thread count must not be negative");
   if (frame.width != scene.width || frame.height != scene.height ||
@@ -264,26 +278,58 @@ void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads) {
     targets.emplace_back(t, scene.materials[std::size_t(material)]);
     targets.back().image = images[k];
   }
-  double a0=ms();
   frame.uv.assign(2 * pixels, 0.0f);
-  double a1=ms();
 
   const int chunks = (frame.height + kRowsPerChunk - 1) / kRowsPerChunk;
   int count = threads > 0 ? threads : int(std::thread::hardware_concurrency());
   count = std::clamp(count, 1, std::max(1, chunks));
 
-  // A lookup for each textured object in view, the objects shared out among the threads.
+  // The box of the points each target's lookup will be asked about (min and max, so the same
+  // whatever thread saw which row), then a lookup for each textured object in view, indexing
+  // only what those queries reach; the objects shared out among the threads.
+  const CameraView<double>& camera = scene.camera;
+  std::vector<Vec3<double>> queryLo(targets.size(), Vec3<double>(Infinity<double>()));
+  std::vector<Vec3<double>> queryHi(targets.size(), Vec3<double>(-Infinity<double>()));
   std::vector<char> inView(targets.size(), 0);
-  for (const int object : frame.object)
-    if (object >= 0 && object < int(targetOf.size()) && targetOf[std::size_t(object)] >= 0)
-      inView[std::size_t(targetOf[std::size_t(object)])] = 1;
+  {
+    std::mutex mutex;
+    std::atomic<int> nextChunk{0};
+    OnThreads(count, [&] {
+      std::vector<Vec3<double>> lo(targets.size(), Vec3<double>(Infinity<double>()));
+      std::vector<Vec3<double>> hi(targets.size(), Vec3<double>(-Infinity<double>()));
+      std::vector<char> seen(targets.size(), 0);
+      for (int chunk; (chunk = nextChunk.fetch_add(1)) < chunks;) {
+        const int j1 = std::min(frame.height, (chunk + 1) * kRowsPerChunk);
+        for (int j = chunk * kRowsPerChunk; j < j1; ++j)
+          for (int i = 0; i < frame.width; ++i) {
+            const std::size_t idx = std::size_t(j) * std::size_t(frame.width) + std::size_t(i);
+            const int object = frame.object[idx];
+            if (object < 0 || object >= int(targetOf.size()) || targetOf[std::size_t(object)] < 0)
+              continue;
+            const std::size_t k = std::size_t(targetOf[std::size_t(object)]);
+            seen[k] = 1;
+            Ray<double> ray;
+            Vec3<double> p, n;
+            if (!HitAt(camera, frame, i, j, idx, ray, p, n)) continue;
+            lo[k] = glm::min(lo[k], p);  // a NaN coordinate leaves the box as it was
+            hi[k] = glm::max(hi[k], p);
+          }
+      }
+      const std::lock_guard<std::mutex> lock(mutex);
+      for (std::size_t k = 0; k < targets.size(); ++k) {
+        queryLo[k] = glm::min(queryLo[k], lo[k]);
+        queryHi[k] = glm::max(queryHi[k], hi[k]);
+        inView[k] = inView[k] || seen[k];
+      }
+    });
+  }
   std::atomic<int> nextTarget{0};
   OnThreads(std::min(count, int(targets.size())), [&] {
     for (int k; (k = nextTarget.fetch_add(1)) < int(targets.size());)
-      if (inView[std::size_t(k)]) targets[std::size_t(k)].Build();
+      if (inView[std::size_t(k)])
+        targets[std::size_t(k)].Build(queryLo[std::size_t(k)], queryHi[std::size_t(k)]);
   });
 
-  double a2=ms();
   std::atomic<int> next{0};
   auto worker = [&] {
     const ThreadInfo info;
@@ -294,7 +340,6 @@ void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads) {
     // anisotropic bicubic lookup.
     opt.mipmode = OIIO::TextureOpt::MipModeTrilinear;
     opt.interpmode = OIIO::TextureOpt::InterpBilinear;
-    const CameraView<double>& camera = scene.camera;
     for (;;) {
       const int chunk = next.fetch_add(1);
       if (chunk >= chunks) return;
@@ -306,15 +351,9 @@ void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads) {
           if (object < 0 || object >= int(targetOf.size()) || targetOf[std::size_t(object)] < 0)
             continue;
           const Target& target = targets[std::size_t(targetOf[std::size_t(object)])];
-          const double depth = frame.depth[idx];
-          if (!IsFinite(depth)) continue;
-          const float* nf = &frame.normal[idx * 3];
-          Vec3<double> n(nf[0], nf[1], nf[2]);
-          const double length = glm::length(n);
-          if (!(length > 0.0) || !IsFinite(length)) continue;
-          n /= length;
-          const Ray<double> ray = CameraRay(camera, i, j);
-          const Vec3<double> p = ray.origin + depth * ray.direction;
+          Ray<double> ray;
+          Vec3<double> p, n;
+          if (!HitAt(camera, frame, i, j, idx, ray, p, n)) continue;
           const UvHit hit = target.lookup->At(p, n);
           if (!hit.found) continue;
 
@@ -353,7 +392,6 @@ void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads) {
     }
   };
   OnThreads(count, worker);
-  fprintf(stderr,"DBG pre %.1f uv %.1f build %.1f loop %.1f\n",a0,a1-a0,a2-a1,ms()-a2);
 }
 
 }  // namespace fm

@@ -371,10 +371,33 @@ TEST(Advection, SuddenStretchTearsButKeepsTheSamples) {
   for (size_t i = 0; i < s.positions.size(); ++i) {
     if (used[i]) continue;
     ++loose;
-    for (size_t j = 0; j < s.positions.size(); ++j)
-      if (j != i) ASSERT_GE(glm::length(s.positions[i] - s.positions[j]), 0.3 * spacing) << i;
+    for (size_t j = 0; j < s.positions.size(); ++j) {
+      if (j == i) continue;
+      ASSERT_GE(glm::length(s.positions[i] - s.positions[j]), 0.3 * spacing) << i;
+    }
   }
   EXPECT_GT(loose, 0);
+}
+
+TEST(Advection, ScramblingJitterCannotMultiplyTheSamplesWithoutBound) {
+  // Jitter of three spacings per frame over features of one spacing tears the mesh apart every
+  // frame; without a limit the splits would triple the samples each time.
+  FieldParams jitter = Field(FieldKind::Jitter);
+  jitter.amplitude = 3 * 0.15;
+  jitter.scale = 0.15;
+  const AdvectionFrame f = Frame(Blob(), {jitter});
+  AdvectionSettings settings = Settings(0.15);
+  settings.maxGrowth = 4.0;
+  Advection adv(f, SphericalChart(), settings);
+  const size_t seeded = adv.Samples().positions.size();
+  size_t most = 0;
+  for (int frame = 0; frame < 6; ++frame) {
+    adv.Step(f);
+    most = std::max(most, adv.Samples().positions.size());
+  }
+  EXPECT_GT(most, 2 * seeded);  // it does try
+  EXPECT_LE(most, 4 * seeded + 1);
+  EXPECT_LT(MaxSurfaceDistance(f, adv.Samples()), 1e-4);
 }
 
 TEST(Advection, CompressionMergesSamples) {
@@ -552,6 +575,9 @@ TEST(Advection, BadSettingsAndFramesThrowValueError) {
   s = Settings(0.1);
   s.tearRatio = 1.5;
   Throws(s, "tearRatio");
+  s = Settings(0.1);
+  s.maxGrowth = 0.5;
+  Throws(s, "maxGrowth");
   s = Settings(0.1);
   s.projectionSteps = 0;
   Throws(s, "projectionSteps");

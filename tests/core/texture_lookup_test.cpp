@@ -367,5 +367,42 @@ TEST(UvLookup, RebuildAnswersAsAFreshLookup) {
   EXPECT_EQ(reused.At({0.5, 0.2, 0.0}, kUp).uv, Vec2<double>(0.9));
 }
 
+TEST(UvLookup, QueryBoxBuildAnswersAsAFullOneInsideTheBox) {
+  // A sphere seen from +z: queries only on the front cap, off the surface by up to a spacing.
+  TriangleMesh sphere = Polygonize([](Vec3<double> p) { return 1.0 - glm::dot(p, p); },
+                                   {Vec3<double>(-1.2), Vec3<double>(1.2)}, 0.1);
+  TextureMesh mesh;
+  mesh.spacing = 0.1;
+  mesh.uPeriods = {1.0};
+  for (const Vec3<double>& v : sphere.vertices) {
+    const Vec3<double> p = glm::normalize(v);
+    mesh.positions.push_back(p);
+    mesh.uvs.push_back(ChartUv(Chart{}, p));
+    mesh.charts.push_back(0);
+  }
+  mesh.triangles = sphere.triangles;
+  const Vec3<double> lo(-0.6, -0.5, 0.55), hi(0.5, 0.6, 1.1);
+  const UvLookup full(mesh);
+  UvLookup boxed;
+  boxed.Build(mesh, lo, hi);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int triangles = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Vec3<double> p = lo + Vec3<double>(unit(rng), unit(rng), unit(rng)) * (hi - lo);
+    const Vec3<double> n = k % 7 == 0 ? -glm::normalize(p) : glm::normalize(p);
+    const UvHit a = full.At(p, n), b = boxed.At(p, n);
+    ASSERT_EQ(a.source, b.source) << k;
+    EXPECT_EQ(a.uv, b.uv);
+    EXPECT_EQ(a.dUdP, b.dUdP);
+    EXPECT_EQ(a.dVdP, b.dVdP);
+    triangles += a.source == UvSource::Triangle;
+  }
+  EXPECT_GT(triangles, 300);  // the triangle rule, not only the fallbacks, is compared
+  // On the far side, outside the box, the boxed lookup has no triangle to offer.
+  EXPECT_EQ(full.At({0, 0, -1}, {0, 0, -1}).source, UvSource::Triangle);
+  EXPECT_NE(boxed.At({0, 0, -1}, {0, 0, -1}).source, UvSource::Triangle);
+}
+
 }  // namespace
 }  // namespace fm
