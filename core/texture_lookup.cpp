@@ -150,8 +150,17 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
   // its bounds, so those of every p in the query box lie in these (a cell more each side spares
   // the argument any rounding).
   const Vec3<double> grow(reach_ - near_);
-  window_ = vertexGrid_.Cells(queryLo - grow, queryHi + grow, kSplit);
-  if (!window_.Empty()) {
+  const bool bounded = IsFinite(queryLo.x + queryLo.y + queryLo.z + queryHi.x + queryHi.y +
+                                queryHi.z);
+  if (bounded) {
+    window_ = vertexGrid_.Cells(queryLo - grow, queryHi + grow, kSplit);
+  } else {  // no box: every fine cell (Cells would convert infinities to cell indices)
+    for (int a = 0; a < 3; ++a) {
+      window_.lo[a] = 0;
+      window_.hi[a] = vertexGrid_.dims[a] * kSplit - 1;
+    }
+  }
+  if (bounded && !window_.Empty()) {
     for (int a = 0; a < 3; ++a) {
       window_.lo[a] = std::max(window_.lo[a] - 1, 0);
       window_.hi[a] = std::min(window_.hi[a] + 1, vertexGrid_.dims[a] * kSplit - 1);
@@ -459,10 +468,12 @@ UvHit UvLookup::FromNearest(Vec3<double> p) const {
   // Rings of cells about the cell nearest p, until the next ring cannot hold anything nearer:
   // a point of ring k + 1 is at least k cells from the clamped p, and no nearer to p itself.
   const Grid& g = vertexGrid_;
-  Vec3<double> q;
-  for (int a = 0; a < 3; ++a)
-    q[a] = std::clamp(p[a], g.origin[a], g.origin[a] + g.dims[a] * g.cell);
-  const CellRange c = g.Cells(q, q);
+  // The cell of p clamped into the grid (a point beyond its far side belongs to the last cell).
+  int start[3];
+  for (int a = 0; a < 3; ++a) {
+    const double at = std::floor((p[a] - g.origin[a]) / g.cell);
+    start[a] = at >= double(g.dims[a]) ? g.dims[a] - 1 : at > 0.0 ? int(at) : 0;
+  }
   double best2 = Infinity<double>();
   int nearest = -1;
   auto visit = [&](int x, int y, int z) {
@@ -480,7 +491,7 @@ UvHit UvLookup::FromNearest(Vec3<double> p) const {
   };
   const int maxRing = std::max({g.dims[0], g.dims[1], g.dims[2]});
   for (int ring = 0; ring <= maxRing; ++ring) {
-    const int x0 = c.lo[0], y0 = c.lo[1], z0 = c.lo[2];
+    const int x0 = start[0], y0 = start[1], z0 = start[2];
     for (int dz = -ring; dz <= ring; ++dz) {
       for (int dy = -ring; dy <= ring; ++dy) {
         if (std::abs(dz) == ring || std::abs(dy) == ring) {

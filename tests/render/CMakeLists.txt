@@ -6,3 +6,4 @@ fm_add_test(exact_sampling_test SOURCES exact_sampling_test.cpp LIBS fm_anim fm_
 fm_add_test(interval_accuracy_test SOURCES interval_accuracy_test.cpp LIBS fm_anim fm_render_cpu)
 fm_add_test(thin_features_test SOURCES thin_features_test.cpp LIBS fm_anim fm_render_cpu)
 fm_add_test(texture_pass_test SOURCES texture_pass_test.cpp LIBS fm_render_cpu OpenImageIO::OpenImageIO)
+fm_add_test(advected_texture_test SOURCES advected_texture_test.cpp LIBS fm_anim fm_render_cpu)
