@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/camera.h"
+#include "core/color.h"
 #include "core/error.h"
 #include "core/shading.h"
 #include "core/texture_lookup.h"
@@ -33,9 +34,8 @@ struct Decoding {
     switch (kind) {
       case Kind::Linear:
         return x;
-      case Kind::Srgb:  // IEC 61966-2-1, the inverse of core/color.h's LinearToSrgb
-        x = std::clamp(x, 0.0, 1.0);
-        return x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4);
+      case Kind::Srgb:
+        return SrgbToLinear(x);
       case Kind::Gamma:
         return std::pow(std::max(x, 0.0), gamma);
     }
