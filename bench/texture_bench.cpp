@@ -117,13 +117,13 @@ int main(int argc, char** argv) {
     const double texturedMs =
         MedianMs(opt.repeat, [&] { result = fm::RenderFrame(textured, settings); });
     const double bareMs = MedianMs(opt.repeat, [&] { (void)fm::RenderFrame(bare, settings); });
-    // A textured render also fills depth and normal for the pass: their share of the cost.
+    // The geometry buffers ApplyTextures takes (a device render's way to the pass): their cost.
     fm::RenderSettings withBuffers = settings;
-    withBuffers.depth = withBuffers.normal = true;
+    withBuffers.depth = withBuffers.normal = withBuffers.object = true;
     const double buffersMs =
         MedianMs(opt.repeat, [&] { (void)fm::RenderFrame(bare, withBuffers); });
 
-    // The pass alone, on the geometry buffers a textured render leaves (depth and normal kept).
+    // The pass alone, on the geometry buffers of the textured render.
     const fm::SceneData sized = fm::SizedScene(textured, settings);
     const fm::FrameBuffers geometry = fm::RenderFrame(textured, withBuffers);
     fm::FrameBuffers scratch;
@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
     std::printf("  RenderFrame, textured           %9.2f ms\n", texturedMs);
     std::printf("  texturing adds                  %9.2f ms = %+.1f%%\n", texturedMs - bareMs,
                 100.0 * (texturedMs - bareMs) / bareMs);
-    std::printf("  (removed, with depth+normal     %9.2f ms)\n", buffersMs);
+    std::printf("  (removed, with depth+normal+id  %9.2f ms)\n", buffersMs);
     std::printf("  ApplyTextures alone             %9.2f ms\n", std::max(passMs - copyMs, 0.0));
     std::printf("  hash of textured RGBA+UV        %016llx\n",
                 (unsigned long long)Hash(result.rgba, result.uv));

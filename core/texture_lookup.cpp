@@ -209,26 +209,64 @@ void UvLookup::FillVertices() {
   });
 }
 
-// The fine cells of triangle t's grown box that its plane passes within near_ of: a triangle
-// meets few of the cells of its box, and the others need not list it.
+// The fine cells of triangle t's grown box that the triangle itself comes within near_ of: each
+// cell grown by near_ is tested against the triangle by separating axes (Akenine-Möller: the
+// box's axes, which the range already settles, the triangle's normal and the nine crosses of
+// edge and axis), so that a cell lists the triangles that may be within near_ of a point in it
+// and few others. Every test has a margin for rounding: it may keep a triangle it could drop,
+// never the reverse.
 template <class Visit>
 void UvLookup::ForEachCellOfTriangle(int t, const Visit& visit) const {
   const CellRange& r = ranges_[std::size_t(t)];
   if (r.Empty()) return;
   const Triangle& tri = triangles_[std::size_t(t)];
+  const std::vector<Vec3<double>>& positions = mesh_->positions;
   const double size = vertexGrid_.cell / kSplit;
+  const double half = 0.5 * size + near_;  // the grown cell's half width
   const Vec3<double> n = tri.normal;
-  // The plane meets the cell grown by near_ iff the centre is within this of it (with a margin
-  // for rounding).
-  const double within =
-      (0.5 * size + near_) * (std::fabs(n.x) + std::fabs(n.y) + std::fabs(n.z)) * (1.0 + 1e-9);
-  const Vec3<double> corner = vertexGrid_.origin + Vec3<double>(0.5 * size) - tri.a;
-  for (int z = r.lo[2]; z <= r.hi[2]; ++z)
-    for (int y = r.lo[1]; y <= r.hi[1]; ++y) {
-      const double yz = (corner.y + y * size) * n.y + (corner.z + z * size) * n.z;
-      for (int x = r.lo[0]; x <= r.hi[0]; ++x)
-        if (std::fabs(yz + (corner.x + x * size) * n.x) <= within) visit(FineCell(x, y, z));
+  const double within = half * (std::fabs(n.x) + std::fabs(n.y) + std::fabs(n.z)) * (1.0 + 1e-9);
+  // Vertices relative to the first cell's centre; edges.
+  const Vec3<double> first = vertexGrid_.origin + Vec3<double>(0.5 * size) +
+                             size * Vec3<double>(r.lo[0], r.lo[1], r.lo[2]);
+  const Vec3<double> v[3] = {positions[std::size_t(tri.v[0])] - first,
+                             positions[std::size_t(tri.v[1])] - first,
+                             positions[std::size_t(tri.v[2])] - first};
+  const Vec3<double> e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
+  // Axis a = e × unit(k): the triangle projects onto [lo, hi] about the first cell's centre, the
+  // cell at offset c onto c·a ± radius.
+  struct Axis {
+    Vec3<double> a;
+    double lo, hi, radius;
+  };
+  Axis axes[9];
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) {
+      Vec3<double> unit(0.0);
+      unit[k] = 1.0;
+      Axis& x = axes[3 * i + k];
+      x.a = glm::cross(e[i], unit);
+      const double p0 = glm::dot(v[0], x.a), p1 = glm::dot(v[1], x.a), p2 = glm::dot(v[2], x.a);
+      const double slack = 1e-9 * (std::fabs(p0) + std::fabs(p1) + std::fabs(p2) + 1e-300);
+      x.lo = std::min({p0, p1, p2}) - slack;
+      x.hi = std::max({p0, p1, p2}) + slack;
+      x.radius = half * (std::fabs(x.a.x) + std::fabs(x.a.y) + std::fabs(x.a.z)) * (1.0 + 1e-9);
     }
+  const double planeAt = glm::dot(v[0], n);  // the plane: dot(x, n) = planeAt
+  for (int z = r.lo[2]; z <= r.hi[2]; ++z)
+    for (int y = r.lo[1]; y <= r.hi[1]; ++y)
+      for (int x = r.lo[0]; x <= r.hi[0]; ++x) {
+        const Vec3<double> c = size * Vec3<double>(x - r.lo[0], y - r.lo[1], z - r.lo[2]);
+        if (std::fabs(glm::dot(c, n) - planeAt) > within) continue;
+        bool separated = false;
+        for (const Axis& a : axes) {
+          const double at = glm::dot(c, a.a);
+          if (at - a.radius > a.hi || at + a.radius < a.lo) {
+            separated = true;
+            break;
+          }
+        }
+        if (!separated) visit(FineCell(x, y, z));
+      }
 }
 
 void UvLookup::FillTriangles() {
@@ -260,11 +298,13 @@ void UvLookup::FillTriangles() {
   int blocks = 0;
   for (int& b : blockOf)
     if (b >= 0) b = blocks++;
+  // The overlap tests once, their (cell, triangle) pairs kept for the two passes of the sort.
+  pairs_.clear();
+  for (int t = 0; t < int(triangles_.size()); ++t)
+    ForEachCellOfTriangle(t, [&](std::size_t k) { pairs_.push_back({std::uint32_t(k), t}); });
   FillCells(std::size_t(blocks) * kBlock, triangleCells_.start, triangleCells_.items,
             [&](const auto& place) {
-              for (int t = 0; t < int(triangles_.size()); ++t) {
-                ForEachCellOfTriangle(t, [&](std::size_t k) { place(k, t); });
-              }
+              for (const auto& [k, t] : pairs_) place(std::size_t(k), t);
             });
 }
 

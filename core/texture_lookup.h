@@ -6,6 +6,8 @@
 // per pixel from any number of threads without allocating.
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "texture.h"
@@ -150,6 +152,7 @@ class UvLookup {
   std::vector<Vec3<double>> vertexNormals_;  // unit, area-weighted; 0 without an intact triangle
   std::vector<Triangle> triangles_;          // the intact, non-degenerate ones
   std::vector<CellRange> ranges_;            // per triangle: its fine cells (while building)
+  std::vector<std::pair<std::uint32_t, int>> pairs_;  // (fine cell, triangle) (while building)
   CellRange window_;                         // the fine cells queries in the query box visit
 
   double reach_ = 0.0, radius_ = 0.0;

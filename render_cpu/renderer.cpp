@@ -103,13 +103,30 @@ PixelRect TileRect(const Tiling& tiling, int tile) {
           std::min(y0 + tiling.tileSize, tiling.height)};
 }
 
+// Where a worker keeps the pixels of textured objects for the texture pass (TexturedHit), when
+// the scene has any.
+struct HitSink {
+  const std::vector<char>* textured = nullptr;  // per scene object: whether it is textured
+  std::vector<TexturedHit>* hits = nullptr;
+};
+
 template <class T>
 void RenderRect(const SceneView<T>& scene, const TraceSettings& trace, int width, PixelRect r,
-                FrameBuffers& out) {
+                const HitSink& sink, FrameBuffers& out) {
   for (int j = r.y0; j < r.y1; ++j) {
     for (int i = r.x0; i < r.x1; ++i) {
       const PixelResult<T> px = RenderPixel(scene, trace, i, j);
       const std::size_t idx = std::size_t(j) * std::size_t(width) + std::size_t(i);
+      if (sink.hits && px.object >= 0 && px.object < int(sink.textured->size()) &&
+          (*sink.textured)[std::size_t(px.object)]) {
+        TexturedHit& h = sink.hits->emplace_back();
+        h.pixel = std::uint32_t(idx);
+        h.object = px.object;
+        h.depth = float(px.depth);
+        h.normal[0] = float(px.normal.x);
+        h.normal[1] = float(px.normal.y);
+        h.normal[2] = float(px.normal.z);
+      }
       float* rgba = &out.rgba[idx * 4];
       rgba[0] = float(px.color.x);
       rgba[1] = float(px.color.y);
@@ -130,7 +147,8 @@ void RenderRect(const SceneView<T>& scene, const TraceSettings& trace, int width
 // A tile through the cells and subcells it overlaps; returns Σ kept perturbations × pixels.
 template <class T>
 std::uint64_t RenderPrunedTile(CellScene<T>& cells, const TraceSettings& trace, int width,
-                               int height, PixelRect tile, FrameBuffers& out) {
+                               int height, PixelRect tile, const HitSink& sink,
+                               FrameBuffers& out) {
   std::uint64_t active = 0;
   for (int cy = tile.y0 / kCellSize * kCellSize; cy < tile.y1; cy += kCellSize) {
     for (int cx = tile.x0 / kCellSize * kCellSize; cx < tile.x1; cx += kCellSize) {
@@ -147,7 +165,7 @@ std::uint64_t RenderPrunedTile(CellScene<T>& cells, const TraceSettings& trace, 
           const SceneView<T>& view = cells.Subcell(sub);
           active += cells.Kept() * std::uint64_t(pixels.x1 - pixels.x0) *
                     std::uint64_t(pixels.y1 - pixels.y0);
-          RenderRect(view, trace, width, pixels, out);
+          RenderRect(view, trace, width, pixels, sink, out);
         }
       }
     }
@@ -157,30 +175,38 @@ std::uint64_t RenderPrunedTile(CellScene<T>& cells, const TraceSettings& trace, 
 
 template <class T>
 void RenderAll(const SceneData& scene, const RenderSettings& settings, const Tiling& tiling,
-               const RenderControl& control, FrameBuffers& out) {
+               const RenderControl& control, const std::vector<char>& textured,
+               std::vector<TexturedHit>& hits, FrameBuffers& out) {
   const FlatScene<T> flat(scene);
   const SceneView<T>& view = flat.View();
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::atomic<std::uint64_t> activeSum{0};  // Σ over tiles of kept perturbations × tile pixels
   std::atomic<bool> stopped{false};
-  std::mutex progressMutex;
+  std::mutex progressMutex, hitsMutex;
   auto worker = [&] {
     CellScene<T> cells(flat);
+    std::vector<TexturedHit> workerHits;  // in no particular order: each pixel is independent
+    const HitSink sink{&textured, textured.empty() ? nullptr : &workerHits};
+    auto keepHits = [&] {
+      const std::lock_guard<std::mutex> lock(hitsMutex);
+      hits.insert(hits.end(), workerHits.begin(), workerHits.end());
+    };
     for (;;) {
       if (control.cancel && control.cancel->load(std::memory_order_relaxed)) {
         stopped = true;
         return;
       }
       const int tile = next.fetch_add(1);
-      if (tile >= tiling.Count()) return;
+      if (tile >= tiling.Count()) return keepHits();
       const PixelRect rect = TileRect(tiling, tile);
       if (settings.prune) {
-        activeSum += RenderPrunedTile(cells, settings.trace, tiling.width, tiling.height, rect, out);
+        activeSum += RenderPrunedTile(cells, settings.trace, tiling.width, tiling.height, rect,
+                                      sink, out);
       } else {
         activeSum += flat.PerturbationCount() * std::uint64_t(rect.x1 - rect.x0) *
                      std::uint64_t(rect.y1 - rect.y0);
-        RenderRect(view, settings.trace, tiling.width, rect, out);
+        RenderRect(view, settings.trace, tiling.width, rect, sink, out);
       }
       const int finished = done.fetch_add(1) + 1;
       if (control.progress) {
@@ -233,24 +259,26 @@ FrameBuffers RenderFrame(const SceneData& sceneIn, const RenderSettings& setting
   out.height = scene.height;
   const std::size_t pixels = std::size_t(scene.width) * std::size_t(scene.height);
   out.rgba.assign(pixels * 4, 0.0f);
-  // The texture pass reads depth, normal and object ids; those not asked for go afterwards.
-  const bool textured = !scene.textured.empty();
-  if (settings.depth || textured) out.depth.assign(pixels, 0.0f);
-  if (settings.normal || textured) out.normal.assign(pixels * 3, 0.0f);
-  if (textured) out.object.assign(pixels, -1);
+  if (settings.depth) out.depth.assign(pixels, 0.0f);
+  if (settings.normal) out.normal.assign(pixels * 3, 0.0f);
+  if (settings.object) out.object.assign(pixels, -1);
+  // The texture pass gets the pixels of textured objects as the tiles render them.
+  std::vector<char> textured;
+  for (const TexturedObject& t : scene.textured) {
+    if (t.object < 0) continue;
+    if (t.object >= int(textured.size())) textured.resize(std::size_t(t.object) + 1, 0);
+    textured[std::size_t(t.object)] = 1;
+  }
+  std::vector<TexturedHit> hits;
 
   const int tile = settings.tileSize;
   const Tiling tiling{scene.width, scene.height, tile, (scene.width + tile - 1) / tile,
                       (scene.height + tile - 1) / tile};
   if (settings.precision == Precision::Float)
-    RenderAll<float>(scene, settings, tiling, control, out);
+    RenderAll<float>(scene, settings, tiling, control, textured, hits, out);
   else
-    RenderAll<double>(scene, settings, tiling, control, out);
-  if (textured) {
-    ApplyTextures(scene, out, settings.threads);
-    if (!settings.depth) out.depth = {};
-    if (!settings.normal) out.normal = {};
-  }
+    RenderAll<double>(scene, settings, tiling, control, textured, hits, out);
+  TextureHits(scene, hits, out, settings.threads);
   return out;
 }
 

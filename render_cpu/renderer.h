@@ -23,6 +23,7 @@ struct RenderSettings {
   bool prune = true;    // per image cell, evaluate only what its rays can meet (core/prune.h)
   bool depth = false;   // fill FrameBuffers::depth
   bool normal = false;  // fill FrameBuffers::normal
+  bool object = false;  // fill FrameBuffers::object
 };
 
 // What a render evaluated, for benchmarks and `info`.

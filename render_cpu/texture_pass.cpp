@@ -23,25 +23,28 @@
 namespace fm {
 namespace {
 
-constexpr int kRowsPerChunk = 4;
+constexpr std::size_t kHitsPerChunk = 2048;
 
-// How a file's stored values map to linear RGB, decided once per texture from its header.
+// How a file's stored values map to linear RGB, decided once per texture from its header: the
+// transfer function tabulated (TransferTable), or none for linear data.
 struct Decoding {
-  enum class Kind { Linear, Srgb, Gamma } kind = Kind::Linear;
-  double gamma = 1.0;
+  std::shared_ptr<const TransferTable> table;  // null: linear
+  double gamma = 0.0;  // a power law's exponent, which goes on beyond 1 (sRGB: 0, clamped at 1)
 
   double operator()(double x) const {
-    switch (kind) {
-      case Kind::Linear:
-        return x;
-      case Kind::Srgb:
-        return SrgbToLinear(x);
-      case Kind::Gamma:
-        return std::pow(std::max(x, 0.0), gamma);
-    }
-    return x;
+    if (!table) return x;
+    return x > 1.0 && gamma > 0.0 ? std::pow(x, gamma) : (*table)(x);
   }
 };
+
+Decoding Srgb() {
+  static const auto table = std::make_shared<const TransferTable>([](double x) { return SrgbToLinear(x); });
+  return {table};
+}
+
+Decoding Gamma(double g) {
+  return {std::make_shared<const TransferTable>([g](double x) { return std::pow(x, g); }), g};
+}
 
 // The file's colour space as OpenImageIO reports it ("sRGB", "Gamma2.2", "linear", ...); when it
 // names none we know, integer data is taken as sRGB (what 8-bit images hold) and float data as
@@ -49,17 +52,15 @@ struct Decoding {
 Decoding DecodingOf(const OIIO::ImageSpec& spec) {
   const std::string space = spec.get_string_attribute("oiio:ColorSpace");
   using OIIO::Strutil::istarts_with;
-  if (OIIO::Strutil::iequals(space, "sRGB")) return {Decoding::Kind::Srgb};
+  if (OIIO::Strutil::iequals(space, "sRGB")) return Srgb();
   for (const char* prefix : {"GammaCorrected", "Gamma"}) {
     if (istarts_with(space, prefix)) {
       const double g = OIIO::Strutil::stof(space.substr(std::string(prefix).size()));
-      if (g > 0.0 && IsFinite(g)) return {Decoding::Kind::Gamma, g};
+      if (g > 0.0 && IsFinite(g)) return Gamma(g);
     }
   }
-  if (istarts_with(space, "lin") || OIIO::Strutil::icontains(space, "linear"))
-    return {Decoding::Kind::Linear};
-  return spec.format.is_floating_point() ? Decoding{Decoding::Kind::Linear}
-                                         : Decoding{Decoding::Kind::Srgb};
+  if (istarts_with(space, "lin") || OIIO::Strutil::icontains(space, "linear")) return {};
+  return spec.format.is_floating_point() ? Decoding{} : Srgb();
 }
 
 // One texture cache for the process, so that an image is read once for all the frames that use
@@ -189,17 +190,18 @@ Vec3<double> OnTangentPlane(const Ray<double>& ray, Vec3<double> p, Vec3<double>
   return ray.origin + t * ray.direction - p;
 }
 
-// The surface point and unit normal the geometry left at pixel (i, j), and the pixel's ray; false
-// where depth or normal is unusable. What the lookup is asked and what its query box is made of.
-bool HitAt(const CameraView<double>& camera, const FrameBuffers& frame, int i, int j,
-           std::size_t idx, Ray<double>& ray, Vec3<double>& p, Vec3<double>& n) {
-  const double depth = frame.depth[idx];
+// The surface point and unit normal the geometry left at a hit, and the pixel's ray; false where
+// depth or normal is unusable. What the lookup is asked and what its query box is made of.
+bool HitAt(const CameraView<double>& camera, int width, const TexturedHit& hit, int& i, int& j,
+           Ray<double>& ray, Vec3<double>& p, Vec3<double>& n) {
+  const double depth = hit.depth;
   if (!IsFinite(depth)) return false;
-  const float* nf = &frame.normal[idx * 3];
-  n = Vec3<double>(nf[0], nf[1], nf[2]);
+  n = Vec3<double>(hit.normal[0], hit.normal[1], hit.normal[2]);
   const double length = glm::length(n);
   if (!(length > 0.0) || !IsFinite(length)) return false;
   n /= length;
+  i = int(hit.pixel % std::uint32_t(width));
+  j = int(hit.pixel / std::uint32_t(width));
   ray = CameraRay(camera, i, j);
   p = ray.origin + depth * ray.direction;
   return true;
@@ -234,7 +236,8 @@ void CheckSize(std::size_t size, std::size_t expected, const char* name) {
 
 }  // namespace
 
-void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads) {
+void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
+                 FrameBuffers& frame, int threads) {
   if (scene.textured.empty()) return;
   if (threads < 0) throw ValueError("thread count must not be negative");
   if (frame.width != scene.width || frame.height != scene.height ||
@@ -246,9 +249,10 @@ void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads) {
   const std::size_t pixels =
       std::size_t(std::max(frame.width, 0)) * std::size_t(std::max(frame.height, 0));
   CheckSize(frame.rgba.size(), 4 * pixels, "rgba");
-  CheckSize(frame.depth.size(), pixels, "depth");
-  CheckSize(frame.normal.size(), 3 * pixels, "normal");
-  CheckSize(frame.object.size(), pixels, "object");
+  for (const TexturedHit& h : hits)
+    if (h.pixel >= pixels)
+      throw ValueError("texture pass: a hit at pixel " + std::to_string(h.pixel) +
+                       " is beyond the frame's " + std::to_string(pixels));
 
   // Everything that can fail is checked before a pixel changes.
   std::vector<int> targetOf(scene.objects.size(), -1);
@@ -279,13 +283,23 @@ void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads) {
     targets.back().image = images[k];
   }
   frame.uv.assign(2 * pixels, 0.0f);
+  auto targetOfHit = [&](const TexturedHit& h) -> int {
+    return h.object >= 0 && h.object < int(targetOf.size()) ? targetOf[std::size_t(h.object)]
+                                                            : -1;
+  };
 
-  const int chunks = (frame.height + kRowsPerChunk - 1) / kRowsPerChunk;
+  const int chunks = int((hits.size() + kHitsPerChunk - 1) / kHitsPerChunk);
   int count = threads > 0 ? threads : int(std::thread::hardware_concurrency());
   count = std::clamp(count, 1, std::max(1, chunks));
+  auto forEachChunk = [&](std::atomic<int>& next, const auto& visit) {
+    for (int chunk; (chunk = next.fetch_add(1)) < chunks;) {
+      const std::size_t end = std::min(hits.size(), std::size_t(chunk + 1) * kHitsPerChunk);
+      for (std::size_t h = std::size_t(chunk) * kHitsPerChunk; h < end; ++h) visit(hits[h]);
+    }
+  };
 
   // The box of the points each target's lookup will be asked about (min and max, so the same
-  // whatever thread saw which row), then a lookup for each textured object in view, indexing
+  // whatever thread saw which hit), then a lookup for each textured object in view, indexing
   // only what those queries reach; the objects shared out among the threads.
   const CameraView<double>& camera = scene.camera;
   std::vector<Vec3<double>> queryLo(targets.size(), Vec3<double>(Infinity<double>()));
@@ -298,23 +312,17 @@ void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads) {
       std::vector<Vec3<double>> lo(targets.size(), Vec3<double>(Infinity<double>()));
       std::vector<Vec3<double>> hi(targets.size(), Vec3<double>(-Infinity<double>()));
       std::vector<char> seen(targets.size(), 0);
-      for (int chunk; (chunk = nextChunk.fetch_add(1)) < chunks;) {
-        const int j1 = std::min(frame.height, (chunk + 1) * kRowsPerChunk);
-        for (int j = chunk * kRowsPerChunk; j < j1; ++j)
-          for (int i = 0; i < frame.width; ++i) {
-            const std::size_t idx = std::size_t(j) * std::size_t(frame.width) + std::size_t(i);
-            const int object = frame.object[idx];
-            if (object < 0 || object >= int(targetOf.size()) || targetOf[std::size_t(object)] < 0)
-              continue;
-            const std::size_t k = std::size_t(targetOf[std::size_t(object)]);
-            seen[k] = 1;
-            Ray<double> ray;
-            Vec3<double> p, n;
-            if (!HitAt(camera, frame, i, j, idx, ray, p, n)) continue;
-            lo[k] = glm::min(lo[k], p);  // a NaN coordinate leaves the box as it was
-            hi[k] = glm::max(hi[k], p);
-          }
-      }
+      forEachChunk(nextChunk, [&](const TexturedHit& h) {
+        const int k = targetOfHit(h);
+        if (k < 0) return;
+        seen[std::size_t(k)] = 1;
+        int i, j;
+        Ray<double> ray;
+        Vec3<double> p, n;
+        if (!HitAt(camera, frame.width, h, i, j, ray, p, n)) return;
+        lo[std::size_t(k)] = glm::min(lo[std::size_t(k)], p);  // a NaN coordinate leaves it
+        hi[std::size_t(k)] = glm::max(hi[std::size_t(k)], p);
+      });
       const std::lock_guard<std::mutex> lock(mutex);
       for (std::size_t k = 0; k < targets.size(); ++k) {
         queryLo[k] = glm::min(queryLo[k], lo[k]);
@@ -331,7 +339,7 @@ void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads) {
   });
 
   std::atomic<int> next{0};
-  auto worker = [&] {
+  OnThreads(count, [&] {
     const ThreadInfo info;
     OIIO::TextureSystem& ts = Textures();
     OIIO::TextureOpt opt;
@@ -340,58 +348,72 @@ void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads) {
     // anisotropic bicubic lookup.
     opt.mipmode = OIIO::TextureOpt::MipModeTrilinear;
     opt.interpmode = OIIO::TextureOpt::InterpBilinear;
-    for (;;) {
-      const int chunk = next.fetch_add(1);
-      if (chunk >= chunks) return;
-      const int j1 = std::min(frame.height, (chunk + 1) * kRowsPerChunk);
-      for (int j = chunk * kRowsPerChunk; j < j1; ++j) {
-        for (int i = 0; i < frame.width; ++i) {
-          const std::size_t idx = std::size_t(j) * std::size_t(frame.width) + std::size_t(i);
-          const int object = frame.object[idx];
-          if (object < 0 || object >= int(targetOf.size()) || targetOf[std::size_t(object)] < 0)
-            continue;
-          const Target& target = targets[std::size_t(targetOf[std::size_t(object)])];
-          Ray<double> ray;
-          Vec3<double> p, n;
-          if (!HitAt(camera, frame, i, j, idx, ray, p, n)) continue;
-          const UvHit hit = target.lookup->At(p, n);
-          if (!hit.found) continue;
+    forEachChunk(next, [&](const TexturedHit& h) {
+      const int k = targetOfHit(h);
+      if (k < 0) return;
+      const Target& target = targets[std::size_t(k)];
+      int i, j;
+      Ray<double> ray;
+      Vec3<double> p, n;
+      if (!HitAt(camera, frame.width, h, i, j, ray, p, n)) return;
+      const UvHit hit = target.lookup->At(p, n);
+      if (!hit.found) return;
 
-          const TextureSource& source = target.textured->source;
-          Vec3<double> color;
-          if (source.kind == TextureSource::Kind::Checker) {
-            color = CheckerColor(source, hit.uv);
-          } else {
-            // The footprint: where the neighbouring pixels' rays meet the tangent plane.
-            const Vec3<double> dPdx = OnTangentPlane(CameraRay(camera, i + 1, j), p, n);
-            const Vec3<double> dPdy = OnTangentPlane(CameraRay(camera, i, j + 1), p, n);
-            opt.twrap = target.ClampV(hit.chart) ? OIIO::TextureOpt::WrapClamp
-                                                 : OIIO::TextureOpt::WrapPeriodic;
-            float rgb[3] = {0.0f, 0.0f, 0.0f};
-            if (!ts.texture(target.image.handle, info.Get(), opt, float(hit.uv.x), float(hit.uv.y),
-                            float(glm::dot(hit.dUdP, dPdx)), float(glm::dot(hit.dVdP, dPdx)),
-                            float(glm::dot(hit.dUdP, dPdy)), float(glm::dot(hit.dVdP, dPdy)), 3,
-                            rgb))
-              throw IoError(source.path, TrimmedError(ts.geterror(), "texture lookup failed"));
-            const Decoding& decode = target.image.decoding;
-            color = {decode(rgb[0]), decode(rgb[1]), decode(rgb[2])};
-          }
-          MaterialView<double> material = target.material;
-          material.color = color;
-          const Vec3<double> c = ShadeBlinnPhong(material, scene.lights.data(),
-                                                 int(scene.lights.size()), p, n, -ray.direction);
-          float* rgba = &frame.rgba[idx * 4];
-          rgba[0] = float(c.x);
-          rgba[1] = float(c.y);
-          rgba[2] = float(c.z);
-          rgba[3] = 1.0f;
-          frame.uv[idx * 2 + 0] = float(hit.uv.x);
-          frame.uv[idx * 2 + 1] = float(hit.uv.y);
-        }
+      const TextureSource& source = target.textured->source;
+      Vec3<double> color;
+      if (source.kind == TextureSource::Kind::Checker) {
+        color = CheckerColor(source, hit.uv);
+      } else {
+        // The footprint: where the neighbouring pixels' rays meet the tangent plane.
+        const Vec3<double> dPdx = OnTangentPlane(CameraRay(camera, i + 1, j), p, n);
+        const Vec3<double> dPdy = OnTangentPlane(CameraRay(camera, i, j + 1), p, n);
+        opt.twrap = target.ClampV(hit.chart) ? OIIO::TextureOpt::WrapClamp
+                                             : OIIO::TextureOpt::WrapPeriodic;
+        float rgb[3] = {0.0f, 0.0f, 0.0f};
+        if (!ts.texture(target.image.handle, info.Get(), opt, float(hit.uv.x), float(hit.uv.y),
+                        float(glm::dot(hit.dUdP, dPdx)), float(glm::dot(hit.dVdP, dPdx)),
+                        float(glm::dot(hit.dUdP, dPdy)), float(glm::dot(hit.dVdP, dPdy)), 3, rgb))
+          throw IoError(source.path, TrimmedError(ts.geterror(), "texture lookup failed"));
+        const Decoding& decode = target.image.decoding;
+        color = {decode(rgb[0]), decode(rgb[1]), decode(rgb[2])};
       }
-    }
-  };
-  OnThreads(count, worker);
+      MaterialView<double> material = target.material;
+      material.color = color;
+      const Vec3<double> c = ShadeBlinnPhong(material, scene.lights.data(),
+                                             int(scene.lights.size()), p, n, -ray.direction);
+      float* rgba = &frame.rgba[std::size_t(h.pixel) * 4];
+      rgba[0] = float(c.x);
+      rgba[1] = float(c.y);
+      rgba[2] = float(c.z);
+      rgba[3] = 1.0f;
+      frame.uv[std::size_t(h.pixel) * 2 + 0] = float(hit.uv.x);
+      frame.uv[std::size_t(h.pixel) * 2 + 1] = float(hit.uv.y);
+    });
+  });
+}
+
+void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads) {
+  if (scene.textured.empty()) return;
+  const std::size_t pixels =
+      std::size_t(std::max(frame.width, 0)) * std::size_t(std::max(frame.height, 0));
+  CheckSize(frame.depth.size(), pixels, "depth");
+  CheckSize(frame.normal.size(), 3 * pixels, "normal");
+  CheckSize(frame.object.size(), pixels, "object");
+  std::vector<char> textured(scene.objects.size(), 0);
+  for (const TexturedObject& t : scene.textured)
+    if (t.object >= 0 && t.object < int(textured.size())) textured[std::size_t(t.object)] = 1;
+  std::vector<TexturedHit> hits;
+  for (std::size_t idx = 0; idx < pixels; ++idx) {
+    const int object = frame.object[idx];
+    if (object < 0 || object >= int(textured.size()) || !textured[std::size_t(object)]) continue;
+    TexturedHit h;
+    h.pixel = std::uint32_t(idx);
+    h.object = object;
+    h.depth = frame.depth[idx];
+    for (int c = 0; c < 3; ++c) h.normal[c] = frame.normal[idx * 3 + std::size_t(c)];
+    hits.push_back(h);
+  }
+  TextureHits(scene, hits, frame, threads);
 }
 
 }  // namespace fm

@@ -4,10 +4,23 @@
 // and their colour from the object's texture, and are shaded again with that colour in place of
 // the material's. Runs on the CPU whatever rendered the geometry; every pixel is independent, so
 // the result does not depend on the thread count.
+#include <cstdint>
+#include <vector>
+
 #include "core/scene.h"
 #include "render_cpu/frame.h"
 
 namespace fm {
+
+// What the geometry left at one pixel of a textured object, as FrameBuffers would hold it: all
+// the texture pass needs of the pixel. RenderFrame gathers these while it renders, so that a
+// textured frame needs no full-frame depth, normal or object buffer.
+struct TexturedHit {
+  std::uint32_t pixel = 0;  // j · width + i
+  int object = -1;          // index in SceneData::objects
+  float depth = 0.0f;
+  float normal[3] = {0.0f, 0.0f, 0.0f};
+};
 
 // `scene` is the scene at the frame's size (SizedScene). `frame` must hold depth, normal and
 // object ids; its uv buffer is filled (2 per pixel: u wrapped into [0, period), v; 0 where no
@@ -22,5 +35,12 @@ namespace fm {
 // image cannot be read, ValueError when `frame` lacks a buffer it needs or a textured entry names
 // no object; both are checked before any pixel changes. `threads` as RenderSettings::threads.
 void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads = 0);
+
+// The same pass on the hits alone, in any order (each pixel at most once): `frame` needs only
+// its rgba; its uv buffer is filled as above. A hit of an untextured object is left as it is.
+// Gives the same bits as ApplyTextures on buffers holding the same values. Throws as
+// ApplyTextures does, and ValueError for a hit beyond the frame, before any pixel changes.
+void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
+                 FrameBuffers& frame, int threads = 0);
 
 }  // namespace fm

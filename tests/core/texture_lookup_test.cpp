@@ -40,6 +40,24 @@ void AddSheet(TextureMesh& mesh, Vec3<double> origin, int nx, int ny, double h, 
 
 const Vec3<double> kUp(0.0, 0.0, 1.0);
 
+// The unit sphere polygonized at spacing 0.1, vertices pushed onto it, in the spherical chart
+// about the origin (u = longitude, period 1; v = polar angle).
+TextureMesh UnitSphere() {
+  const TriangleMesh sphere = Polygonize([](Vec3<double> p) { return 1.0 - glm::dot(p, p); },
+                                         {Vec3<double>(-1.2), Vec3<double>(1.2)}, 0.1);
+  TextureMesh mesh;
+  mesh.spacing = 0.1;
+  mesh.uPeriods = {Chart{}.UPeriod()};
+  for (const Vec3<double>& v : sphere.vertices) {
+    const Vec3<double> p = glm::normalize(v);
+    mesh.positions.push_back(p);
+    mesh.uvs.push_back(ChartUv(Chart{}, p));
+    mesh.charts.push_back(0);
+  }
+  mesh.triangles = sphere.triangles;
+  return mesh;
+}
+
 // The blend FromSamples must give where no triangle is used, by brute force: the nearest sample
 // within R = 2·spacing picks chart and reference u; weights (1 − d²/R²)² over that chart.
 Vec2<double> BruteForceBlend(const TextureMesh& mesh, Vec3<double> p,
@@ -305,18 +323,7 @@ TEST(UvLookup, ThinSheetTornOnOneSideKeepsItsOwnSamples) {
 
 TEST(UvLookup, SphereFollowsTheSphericalChart) {
   const Chart chart;  // spherical about the origin, scale 1
-  TriangleMesh sphere = Polygonize([](Vec3<double> p) { return 1.0 - glm::dot(p, p); },
-                                   {Vec3<double>(-1.2), Vec3<double>(1.2)}, 0.1);
-  TextureMesh mesh;
-  mesh.spacing = 0.1;
-  mesh.uPeriods = {chart.UPeriod()};
-  for (const Vec3<double>& v : sphere.vertices) {
-    const Vec3<double> p = glm::normalize(v);
-    mesh.positions.push_back(p);
-    mesh.uvs.push_back(ChartUv(chart, p));
-    mesh.charts.push_back(0);
-  }
-  mesh.triangles = sphere.triangles;
+  const TextureMesh mesh = UnitSphere();
   const UvLookup lookup(mesh);
 
   std::mt19937 rng(7);
@@ -350,6 +357,87 @@ TEST(UvLookup, SphereFollowsTheSphericalChart) {
   EXPECT_GT(checked, 1500);
 }
 
+// Where a triangle answers, it is the nearest of all the mesh's intact triangles facing within
+// 60° of n, found here by brute force over every triangle with closest points computed another
+// way (projection, else the nearest point of the three edges): the lookup's (u, v) is that
+// point's, so no nearer triangle was missed from the cell lists. Points are scattered off the
+// surface by more than a spacing, normals tilted.
+TEST(UvLookup, TriangleAnswersAreTheNearestFacingTriangleOfTheWholeMesh) {
+  const TextureMesh mesh = UnitSphere();
+  const UvLookup lookup(mesh);
+  // The nearest point of triangle abc to p as barycentric weights, and its distance.
+  auto nearest = [](Vec3<double> p, Vec3<double> a, Vec3<double> b, Vec3<double> c,
+                    Vec3<double>& w) {
+    const Vec3<double> n = glm::normalize(glm::cross(b - a, c - a));
+    const Vec3<double> q = p - glm::dot(p - a, n) * n;
+    const double area = glm::dot(glm::cross(b - a, c - a), n);
+    const double wa = glm::dot(glm::cross(c - b, q - b), n) / area;
+    const double wb = glm::dot(glm::cross(a - c, q - c), n) / area;
+    const double wc = glm::dot(glm::cross(b - a, q - a), n) / area;
+    if (wa >= 0.0 && wb >= 0.0 && wc >= 0.0) {
+      w = {wa, wb, wc};
+      return std::fabs(glm::dot(p - a, n));
+    }
+    double best = Infinity<double>();
+    const Vec3<double> corner[3] = {a, b, c};
+    for (int e = 0; e < 3; ++e) {
+      const Vec3<double> s = corner[e], f = corner[(e + 1) % 3];
+      const double t = std::clamp(glm::dot(p - s, f - s) / glm::dot(f - s, f - s), 0.0, 1.0);
+      const double d = glm::length(p - (s + t * (f - s)));
+      if (d < best) {
+        best = d;
+        w = Vec3<double>(0.0);
+        w[e] = 1.0 - t;
+        w[(e + 1) % 3] = t;
+      }
+    }
+    return best;
+  };
+  std::mt19937 rng(5);
+  std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> offset(-0.12, 0.12);
+  int answered = 0, off = 0;
+  for (int k = 0; k < 1500; ++k) {
+    const Vec3<double> s = glm::normalize(Vec3<double>(gauss(rng), gauss(rng), gauss(rng)));
+    if (std::hypot(s.x, s.y) < 0.2) continue;  // u is singular at the poles
+    const Vec3<double> p = s * (1.0 + offset(rng));
+    const Vec3<double> n =
+        glm::normalize(s + 0.5 * Vec3<double>(gauss(rng), gauss(rng), gauss(rng)));
+    const double reach = 1.5 * mesh.spacing;
+    double best = reach;
+    Vec2<double> expected(0.0);
+    for (const auto& t : mesh.triangles) {
+      const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]],
+                         c = mesh.positions[t[2]];
+      const Vec3<double> cross = glm::cross(b - a, c - a);
+      if (!(glm::dot(cross, cross) > 0.0) || !(glm::dot(glm::normalize(cross), n) > 0.5))
+        continue;
+      Vec3<double> w;
+      const double d = nearest(p, a, b, c, w);
+      if (d < best) {
+        best = d;
+        const Vec2<double> ua = mesh.uvs[t[0]];
+        const double ub = Unwrap(mesh.uvs[t[1]].x, ua.x, 1.0);
+        const double uc = Unwrap(mesh.uvs[t[2]].x, ua.x, 1.0);
+        expected = {WrapU(w.x * ua.x + w.y * ub + w.z * uc, 1.0),
+                    w.x * ua.y + w.y * mesh.uvs[t[1]].y + w.z * mesh.uvs[t[2]].y};
+      }
+    }
+    const UvHit hit = lookup.At(p, n);
+    if (best < reach * (1.0 - 1e-9)) {
+      ASSERT_EQ(hit.source, UvSource::Triangle) << k << ": a triangle " << best << " away";
+      EXPECT_NEAR(Unwrap(hit.uv.x, expected.x, 1.0), expected.x, 1e-9) << k;
+      EXPECT_NEAR(hit.uv.y, expected.y, 1e-9) << k;
+      ++answered;
+      off += best > 0.02;
+    } else if (best >= reach * (1.0 + 1e-9)) {
+      EXPECT_NE(hit.source, UvSource::Triangle) << k;
+    }
+  }
+  EXPECT_GT(answered, 1000);
+  EXPECT_GT(off, 300);  // many answered from well off the surface, beyond the first cell
+}
+
 TEST(UvLookup, RebuildAnswersAsAFreshLookup) {
   TextureMesh seam = SeamStrip(), charts = TwoCharts();
   UvLookup reused(charts);
@@ -369,18 +457,7 @@ TEST(UvLookup, RebuildAnswersAsAFreshLookup) {
 
 TEST(UvLookup, QueryBoxBuildAnswersAsAFullOneInsideTheBox) {
   // A sphere seen from +z: queries only on the front cap, off the surface by up to a spacing.
-  TriangleMesh sphere = Polygonize([](Vec3<double> p) { return 1.0 - glm::dot(p, p); },
-                                   {Vec3<double>(-1.2), Vec3<double>(1.2)}, 0.1);
-  TextureMesh mesh;
-  mesh.spacing = 0.1;
-  mesh.uPeriods = {1.0};
-  for (const Vec3<double>& v : sphere.vertices) {
-    const Vec3<double> p = glm::normalize(v);
-    mesh.positions.push_back(p);
-    mesh.uvs.push_back(ChartUv(Chart{}, p));
-    mesh.charts.push_back(0);
-  }
-  mesh.triangles = sphere.triangles;
+  const TextureMesh mesh = UnitSphere();
   const Vec3<double> lo(-0.6, -0.5, 0.55), hi(0.5, 0.6, 1.1);
   const UvLookup full(mesh);
   UvLookup boxed;

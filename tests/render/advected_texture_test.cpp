@@ -61,7 +61,7 @@ timeline:
 )",
                                            seeded);
   RenderSettings s;
-  s.depth = s.normal = true;
+  s.depth = s.normal = s.object = true;
   const FrameBuffers f = RenderFrame(scene, s);
   const TextureMesh& mesh = scene.textured[0].mesh;
   // The stretch split samples (seeding's marching tetrahedra are denser than the split length,
@@ -122,7 +122,7 @@ timeline:
   const TextureMesh& mesh = scene.textured[0].mesh;
   ASSERT_EQ(mesh.uPeriods.size(), 2u);
   RenderSettings s;
-  s.depth = s.normal = true;
+  s.depth = s.normal = s.object = true;
   const FrameBuffers f = RenderFrame(scene, s);
   const UvLookup all(mesh);
   const TextureMesh chart0 = OnlyChart(mesh, 0), chart1 = OnlyChart(mesh, 1);

@@ -98,6 +98,8 @@ TEST(Renderer, OnlyRequestedBuffersAreAllocated) {
   const FrameBuffers f = RenderFrame(scene, RenderSettings{});
   EXPECT_FALSE(f.HasDepth());
   EXPECT_FALSE(f.HasNormal());
+  EXPECT_TRUE(f.object.empty());
+  EXPECT_FALSE(f.HasUv());
   EXPECT_EQ(f.rgba.size(), std::size_t(33 * 21 * 4));
 }
 
@@ -189,12 +191,10 @@ objects:
   - {freeform: {base: {shape: sphere, center: [-1.1, 0, 0], radius: 0.5}}}
   - {freeform: {base: {shape: sphere, center: [1.1, 0, 0], radius: 0.5}}}
 )");
-  // Object ids are kept for the texture pass: a textured object (here with no samples, so that
-  // no pixel changes colour) makes the frame carry them.
-  scene.textured.push_back(TexturedObject{1, {}, {}});
   for (const bool prune : {true, false}) {
     RenderSettings s;
     s.prune = prune;
+    s.object = true;
     const FrameBuffers f = RenderFrame(scene, s);
     ASSERT_EQ(f.object.size(), std::size_t(96 * 32));
     auto at = [&](int i, int j) { return f.object[std::size_t(j) * 96 + std::size_t(i)]; };

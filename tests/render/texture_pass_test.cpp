@@ -69,22 +69,9 @@ FrameBuffers Geometry(const SceneData& scene) {
   SceneData plain = scene;
   plain.textured.clear();
   RenderSettings settings;
-  settings.depth = settings.normal = true;
+  settings.depth = settings.normal = settings.object = true;
   settings.threads = 2;
-  FrameBuffers frame = RenderFrame(plain, settings);
-  const std::size_t pixels = std::size_t(frame.width) * std::size_t(frame.height);
-  if (frame.object.empty()) {
-    frame.object.assign(pixels, -1);
-    for (int j = 0; j < frame.height; ++j)
-      for (int i = 0; i < frame.width; ++i) {
-        const std::size_t idx = std::size_t(j) * frame.width + i;
-        if (!std::isfinite(frame.depth[idx])) continue;
-        const Ray<double> ray = CameraRay(scene.camera, i, j);
-        const Vec3<double> p = ray.origin + double(frame.depth[idx]) * ray.direction;
-        frame.object[idx] = std::fabs(glm::length(p - kBallCentre) - 1.0) < 1e-3 ? 0 : 1;
-      }
-  }
-  return frame;
+  return RenderFrame(plain, settings);
 }
 
 struct Pixel {
@@ -265,6 +252,33 @@ TEST(TexturePass, OutputDoesNotDependOnTheThreadCount) {
   }
 }
 
+// RenderFrame hands the pass the textured pixels as the tiles render them (TexturedHit), with no
+// full-frame geometry buffers: the same bits as the pass on those buffers, whatever the threads
+// and tiles, and no buffer the settings did not ask for.
+TEST(TexturePass, RenderFrameTexturesAsThePassOnTheGeometryBuffers) {
+  test::TempDir dir;
+  const std::string path = (dir / "quadrants.png").string();
+  Quadrants().Write(path);
+  for (const TextureSource& source : {Checker(), Image(path)}) {
+    const SceneData scene = BallScene(64, 48, source);
+    FrameBuffers expected = Geometry(scene);
+    ApplyTextures(scene, expected, 2);
+    for (const int threads : {1, 2, 3}) {
+      for (const int tile : {7, 32}) {
+        RenderSettings settings;
+        settings.threads = threads;
+        settings.tileSize = tile;
+        const FrameBuffers f = RenderFrame(scene, settings);
+        EXPECT_EQ(f.rgba, expected.rgba) << threads << " threads, tile " << tile;
+        EXPECT_EQ(f.uv, expected.uv) << threads << " threads, tile " << tile;
+        EXPECT_FALSE(f.HasDepth());
+        EXPECT_FALSE(f.HasNormal());
+        EXPECT_TRUE(f.object.empty());
+      }
+    }
+  }
+}
+
 TEST(TexturePass, UnreadableImageThrowsIoErrorNamingIt) {
   test::TempDir dir;
   const std::string missing = (dir / "missing.png").string();
@@ -308,6 +322,16 @@ TEST(TexturePass, MissingOrMisSizedBuffersThrowValueError) {
     other.textured[0].object = 5;
     FrameBuffers frame = geometry;
     EXPECT_THROW(ApplyTextures(other, frame), ValueError);
+  }
+  {
+    // A hit beyond the frame is refused before any pixel changes.
+    FrameBuffers frame = geometry;
+    TexturedHit beyond;
+    beyond.pixel = std::uint32_t(16 * 12);
+    beyond.object = 0;
+    beyond.normal[2] = 1.0f;
+    EXPECT_THROW(TextureHits(scene, {beyond}, frame), ValueError);
+    EXPECT_EQ(frame.rgba, geometry.rgba);
   }
   // Without textured objects there is nothing to do and nothing is needed.
   SceneData plain = scene;
