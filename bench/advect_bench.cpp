@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "anim/advection.h"
+#include "bench/bench_args.h"
 #include "core/error.h"
 #include "core/shapes.h"
 
@@ -69,28 +70,13 @@ fm::AdvectionFrame Frame(int frame, double jitterAmplitude, double jitterScale) 
 
 int main(int argc, char** argv) {
   Options opt;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
-    if (a == "--frames") {
-      const char* v = value();
-      if (!v || (opt.frames = std::atoi(v)) < 1) return Usage();
-    } else if (a == "--threads") {
-      const char* v = value();
-      if (!v || (opt.threads = std::atoi(v)) < 0) return Usage();
-    } else if (a == "--samples") {
-      const char* v = value();
-      if (!v || (opt.samples = std::atoi(v)) < 100) return Usage();
-    } else if (a == "--amplitude") {
-      const char* v = value();
-      if (!v || !((opt.amplitude = std::atof(v)) >= 0.0)) return Usage();
-    } else if (a == "--scale") {
-      const char* v = value();
-      if (!v || !((opt.scale = std::atof(v)) > 0.0)) return Usage();
-    } else {
-      return Usage();
-    }
-  }
+  const std::vector<fm::bench::Flag> flags = {
+      fm::bench::IntFlag("--frames", opt.frames, 1),
+      fm::bench::IntFlag("--threads", opt.threads, 0),
+      fm::bench::IntFlag("--samples", opt.samples, 100),
+      fm::bench::NumberFlag("--amplitude", opt.amplitude, [](double x) { return x >= 0.0; }),
+      fm::bench::NumberFlag("--scale", opt.scale, [](double x) { return x > 0.0; })};
+  if (!fm::bench::ReadArgs(argc, argv, flags)) return Usage();
   fm::AdvectionSettings settings;
   settings.threads = opt.threads;
   const fm::ChartSpec spec;

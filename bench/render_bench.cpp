@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "anim/scene_build.h"
+#include "bench/bench_args.h"
 #include "anim/scene_loader.h"
 #include "core/error.h"
 #include "render_cpu/renderer.h"
@@ -31,55 +32,27 @@ int Usage() {
   return 2;
 }
 
-double MedianMs(const fm::SceneData& scene, const fm::RenderSettings& settings, int repeat,
+// The median time of `repeat` renders after a warm-up; `hits` and `stats` from the warm-up.
+double RenderMs(const fm::SceneData& scene, const fm::RenderSettings& settings, int repeat,
                 std::size_t& hits, fm::RenderStats& stats) {
-  std::vector<double> ms;
-  for (int r = 0; r <= repeat; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    fm::RenderControl control;
-    control.stats = &stats;
-    const fm::FrameBuffers frame = fm::RenderFrame(scene, settings, control);
-    const auto t1 = std::chrono::steady_clock::now();
-    if (r == 0) {  // warm-up run
-      hits = 0;
-      for (std::size_t p = 3; p < frame.rgba.size(); p += 4) hits += frame.rgba[p] > 0.5f;
-      continue;
-    }
-    ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-  }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+  fm::RenderControl control;
+  control.stats = &stats;
+  const fm::FrameBuffers frame = fm::RenderFrame(scene, settings, control);
+  hits = 0;
+  for (std::size_t p = 3; p < frame.rgba.size(); p += 4) hits += frame.rgba[p] > 0.5f;
+  // MedianMs warms up once more: the frame above is the one whose hits are counted.
+  return fm::bench::MedianMs(repeat, [&] { (void)fm::RenderFrame(scene, settings, control); });
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   Options opt;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
-    if (a == "--size") {
-      const char* v = value();
-      if (!v || std::sscanf(v, "%dx%d", &opt.width, &opt.height) != 2) return Usage();
-    } else if (a == "--repeat") {
-      const char* v = value();
-      if (!v || (opt.repeat = std::atoi(v)) < 1) return Usage();
-    } else if (a == "--threads") {
-      const char* v = value();
-      if (!v) return Usage();
-      opt.threads = std::atoi(v);
-    } else if (a == "--steps") {
-      const char* v = value();
-      if (!v) return Usage();
-      opt.steps = std::atoi(v);
-    } else if (a == "--no-prune") {
-      opt.prune = false;
-    } else if (a.rfind("--", 0) == 0) {
-      return Usage();
-    } else {
-      opt.scenes.push_back(a);
-    }
-  }
+  const std::vector<fm::bench::Flag> flags = {
+      fm::bench::SizeFlag(opt.width, opt.height), fm::bench::IntFlag("--repeat", opt.repeat, 1),
+      fm::bench::IntFlag("--threads", opt.threads, 0), fm::bench::IntFlag("--steps", opt.steps, 1),
+      fm::bench::Switch("--no-prune", opt.prune, false)};
+  if (!fm::bench::ReadArgs(argc, argv, flags, &opt.scenes)) return Usage();
   if (opt.scenes.empty()) return Usage();
   std::printf(
       "| scene | method | precision | ms/frame | Mpixel/s | hit pixels | perturbations/pixel |\n");
@@ -106,7 +79,7 @@ int main(int argc, char** argv) {
         s.height = opt.height;
         std::size_t hits = 0;
         fm::RenderStats stats;
-        const double ms = MedianMs(scene, s, opt.repeat, hits, stats);
+        const double ms = RenderMs(scene, s, opt.repeat, hits, stats);
         std::printf("| %s | %s | %s | %.1f | %.2f | %zu | %.2f of %.0f |\n", name,
                     fm::cli::MethodName(method), fm::cli::PrecisionName(precision), ms,
                     double(opt.width) * opt.height / (ms * 1e3), hits,

@@ -18,6 +18,7 @@
 
 #include "anim/clip.h"
 #include "anim/texturing.h"
+#include "bench/bench_args.h"
 #include "core/error.h"
 #include "render_cpu/renderer.h"
 #include "render_cpu/texture_pass.h"
@@ -37,17 +38,7 @@ int Usage() {
   return 2;
 }
 
-template <class Run> double MedianMs(int repeat, const Run& run) {
-  std::vector<double> ms;
-  for (int r = 0; r <= repeat; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    run();
-    const auto t1 = std::chrono::steady_clock::now();
-    if (r > 0) ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-  }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
-}
+using fm::bench::MedianMs;
 
 // FNV-1a over the bytes of the buffers.
 std::uint64_t Hash(const std::vector<float>& a, const std::vector<float>& b) {
@@ -66,31 +57,16 @@ std::uint64_t Hash(const std::vector<float>& a, const std::vector<float>& b) {
 
 int main(int argc, char** argv) {
   Options opt;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
-    if (a == "--size") {
-      const char* v = value();
-      if (!v || std::sscanf(v, "%dx%d", &opt.width, &opt.height) != 2 || opt.width < 1 ||
-          opt.height < 1)
-        return Usage();
-    } else if (a == "--repeat") {
-      const char* v = value();
-      if (!v || (opt.repeat = std::atoi(v)) < 1) return Usage();
-    } else if (a == "--threads") {
-      const char* v = value();
-      if (!v || (opt.threads = std::atoi(v)) < 0) return Usage();
-    } else if (a == "--frame") {
-      const char* v = value();
-      if (!v) return Usage();
-      opt.frame = std::atoi(v);
-      opt.frameGiven = true;
-    } else if (a.rfind("--", 0) == 0) {
-      return Usage();
-    } else {
-      opt.clip = a;
-    }
-  }
+  std::vector<std::string> clips;
+  const std::vector<fm::bench::Flag> flags = {
+      fm::bench::SizeFlag(opt.width, opt.height), fm::bench::IntFlag("--repeat", opt.repeat, 1),
+      fm::bench::IntFlag("--threads", opt.threads, 0),
+      {"--frame", true, [&](const char* v) {
+         opt.frameGiven = true;
+         return fm::bench::ReadInt(v, opt.frame, -(1 << 30));
+       }}};
+  if (!fm::bench::ReadArgs(argc, argv, flags, &clips) || clips.size() > 1) return Usage();
+  if (!clips.empty()) opt.clip = clips[0];
 
   try {
     const fm::Clip clip = fm::LoadClipFile(opt.clip);
