@@ -1,7 +1,8 @@
 // The CUDA launcher: a frame is one upload of the flat scene, three kernels over core's code
 // (prune every cell, select every subcell's objects, render every pixel) and one copy back, all
 // queued on the slot's stream. No formula lives here: every decision and every pixel is the
-// FM_CPU_GPU code the CPU renderer runs.
+// FM_CPU_GPU code the CPU renderer runs, and a textured frame gets the CPU renderer's texture pass
+// on the host once it is back.
 #include "render_cuda/cuda_renderer.h"
 
 #include <cuda_runtime.h>
@@ -13,6 +14,7 @@
 #include "core/cell_scene.h"
 #include "core/error.h"
 #include "core/render_pixel.h"
+#include "render_cpu/texture_pass.h"
 
 namespace fm {
 namespace {
@@ -135,8 +137,9 @@ template <class T> struct CellArena {
 
 struct DeviceImage {
   float* rgba;
-  float* depth;   // null unless asked for
-  float* normal;  // null unless asked for
+  float* depth;   // null unless asked for or the scene is textured
+  float* normal;  // null unless asked for or the scene is textured
+  int* object;    // null unless asked for or the scene is textured
   int width, height;
 };
 
@@ -186,6 +189,7 @@ __global__ void PixelKernel(SceneView<T> scene, const SceneView<T>* subViews, in
   rgba[2] = float(px.color.z);
   rgba[3] = float(px.alpha);
   if (out.depth) out.depth[idx] = float(px.depth);
+  if (out.object) out.object[idx] = px.object;
   if (out.normal) {
     float* n = out.normal + idx * 3;
     n[0] = float(px.normal.x);
@@ -200,11 +204,14 @@ struct Slot {
   cudaEvent_t kernelsStart = nullptr, kernelsEnd = nullptr;
   DeviceBuffer scene, cells, image;
   PinnedBuffer sceneStage, imageStage;
+  SceneData sized;  // the frame's scene at its size, for the texture pass once it is back
   bool pending = false;
   int width = 0, height = 0, cellsX = 0, cellsY = 0;
   bool prune = false;
+  bool depth = false, normal = false, object = false;  // the buffers coming back
+  bool textured = false;
   double perturbations = 0;  // in the whole scene
-  std::size_t rgbaAt = 0, depthAt = 0, normalAt = 0, keptAt = 0, imageBytes = 0;
+  std::size_t rgbaAt = 0, depthAt = 0, normalAt = 0, objectAt = 0, keptAt = 0, imageBytes = 0;
 };
 
 }  // namespace
@@ -327,7 +334,8 @@ CellArena<T> ReserveCells(const CellCapacity& cap, int cellsX, int cells, int* k
 }  // namespace
 
 template <class T> void CudaSequence::Impl::Submit(const SceneData& sceneIn, Slot& slot) {
-  const SceneData scene = SizedScene(sceneIn, settings);
+  slot.sized = SizedScene(sceneIn, settings);
+  const SceneData& scene = slot.sized;
   const FlatScene<T> flat(scene);
 
   slot.width = scene.width;
@@ -338,18 +346,28 @@ template <class T> void CudaSequence::Impl::Submit(const SceneData& sceneIn, Slo
   slot.perturbations = double(flat.PerturbationCount());
   const int cells = slot.cellsX * slot.cellsY;
   const std::size_t pixels = std::size_t(scene.width) * std::size_t(scene.height);
+  // The texture pass reads depth, normal and object ids; Wait drops those not asked for.
+  const bool textured = !scene.textured.empty();
+  slot.textured = textured;
+  slot.depth = settings.depth || textured;
+  slot.normal = settings.normal || textured;
+  slot.object = settings.object || textured;
 
   Layout image;
   slot.rgbaAt = image.Add<float>(pixels * 4);
-  slot.depthAt = image.Add<float>(settings.depth ? pixels : 0);
-  slot.normalAt = image.Add<float>(settings.normal ? pixels * 3 : 0);
+  slot.depthAt = image.Add<float>(slot.depth ? pixels : 0);
+  slot.normalAt = image.Add<float>(slot.normal ? pixels * 3 : 0);
+  slot.objectAt = image.Add<int>(slot.object ? pixels : 0);
   slot.keptAt = image.Add<int>(std::size_t(cells) * kSubcellsPerCell);
   slot.imageBytes = image.Size();
   slot.image.Reserve(slot.imageBytes);
   slot.imageStage.Reserve(slot.imageBytes);
   char* d = slot.image.Data();
-  const DeviceImage out{At<float>(d, slot.rgbaAt), settings.depth ? At<float>(d, slot.depthAt) : nullptr,
-                        settings.normal ? At<float>(d, slot.normalAt) : nullptr, scene.width,
+  const DeviceImage out{At<float>(d, slot.rgbaAt),
+                        slot.depth ? At<float>(d, slot.depthAt) : nullptr,
+                        slot.normal ? At<float>(d, slot.normalAt) : nullptr,
+                        slot.object ? At<int>(d, slot.objectAt) : nullptr,
+                        scene.width,
                         scene.height};
 
   const PruneInput<T> in = UploadScene(flat, int(scene.materials.size()), slot);
@@ -424,18 +442,20 @@ FrameBuffers CudaSequence::Wait(RenderStats* stats, double* kernelMs) {
     *kernelMs = double(ms);
   }
   const RenderSettings& settings = impl_->settings;
+  const SceneData scene = std::move(slot.sized);
   FrameBuffers frame;
   frame.width = slot.width;
   frame.height = slot.height;
   const std::size_t pixels = std::size_t(slot.width) * std::size_t(slot.height);
   const char* host = slot.imageStage.Data();
-  auto take = [&](std::vector<float>& to, std::size_t at, std::size_t count) {
-    const float* from = reinterpret_cast<const float*>(host + at);
+  auto take = [&]<class U>(std::vector<U>& to, std::size_t at, std::size_t count) {
+    const U* from = reinterpret_cast<const U*>(host + at);
     to.assign(from, from + count);
   };
   take(frame.rgba, slot.rgbaAt, pixels * 4);
-  if (settings.depth) take(frame.depth, slot.depthAt, pixels);
-  if (settings.normal) take(frame.normal, slot.normalAt, pixels * 3);
+  if (slot.depth) take(frame.depth, slot.depthAt, pixels);
+  if (slot.normal) take(frame.normal, slot.normalAt, pixels * 3);
+  if (slot.object) take(frame.object, slot.objectAt, pixels);
   if (stats) {
     stats->perturbationsPerPixel = slot.perturbations;
     if (!slot.prune || pixels == 0) {
@@ -454,6 +474,14 @@ FrameBuffers CudaSequence::Wait(RenderStats* stats, double* kernelMs) {
       }
       stats->activePerturbationsPerPixel = sum / double(pixels);
     }
+  }
+  // A textured frame gets the CPU renderer's texture pass here, on the host; then only the
+  // buffers asked for stay.
+  if (slot.textured) {
+    ApplyTextures(scene, frame, settings.threads);
+    if (!settings.depth) frame.depth = {};
+    if (!settings.normal) frame.normal = {};
+    if (!settings.object) frame.object = {};
   }
   return frame;
 }

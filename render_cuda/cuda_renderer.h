@@ -18,13 +18,14 @@ bool CudaAvailable();
 // Why CudaAvailable() is false ("no CUDA device: ..."), or the device's name when it is true.
 std::string CudaDeviceDescription();
 
-// Renders like RenderFrame, on the device. `settings.threads` and `settings.tileSize` do not
-// apply (cells are the fixed 32×32 squares of core/cell_scene.h on both backends);
-// `control.progress` is called once, with (1, 1), when the frame is done. Throws NoDevice when
-// no device can render, CudaError when a CUDA call fails, ValueError for settings out of range,
-// Cancelled when `control.cancel` is set before the launch. SceneData::textured is not applied:
-// textured objects render on the CPU (RenderFrame), and the command line refuses them on the
-// device.
+// Renders like RenderFrame, on the device, with the same outputs. `settings.tileSize` does not
+// apply (cells are the fixed 32×32 squares of core/cell_scene.h on both backends), and
+// `settings.threads` only to the texture pass: a scene with textured objects (SceneData::textured)
+// comes back with depth, normal and object ids, and ApplyTextures runs on them on the host, as in
+// RenderFrame; then depth and normal go unless asked for. `control.progress` is called once,
+// with (1, 1), when the frame is done. Throws NoDevice when no device can render, CudaError when
+// a CUDA call fails, ValueError for settings out of range, Cancelled when `control.cancel` is set
+// before the launch, and what ApplyTextures throws.
 FrameBuffers RenderFrameCuda(const SceneData& scene, const RenderSettings& settings,
                              const RenderControl& control = {});
 
@@ -39,7 +40,8 @@ FrameBuffers RenderFrameCuda(const SceneData& scene, const RenderSettings& setti
 //
 // Each of the two slots holds its own stream, device buffers and pinned host buffers, kept
 // across frames and grown when a frame needs more; Submit copies the scene and returns once the
-// work is queued. Frames come out of Wait in the order they were submitted.
+// work is queued. Frames come out of Wait in the order they were submitted, textured and trimmed
+// as RenderFrameCuda's, the texture pass running in Wait on the calling thread.
 class CudaSequence {
  public:
   static constexpr int kInFlight = 2;
@@ -52,9 +54,11 @@ class CudaSequence {
 
   // Queues a frame; ValueError when kInFlight frames already wait to be collected.
   void Submit(const SceneData& scene);
-  // The oldest submitted frame, once the device has finished it; ValueError when none is
-  // pending. `stats`, when given, receives what that frame evaluated; `kernelMs` the device time
-  // from the end of the scene's upload to the start of the image's copy back (pruning and pixels).
+  // The oldest submitted frame, once the device has finished it and its textures are applied;
+  // ValueError when none is pending, what ApplyTextures throws for a textured frame (the frame
+  // is then collected all the same). `stats`, when given, receives what that frame evaluated;
+  // `kernelMs` the device time from the end of the scene's upload to the start of the image's
+  // copy back (pruning and pixels).
   FrameBuffers Wait(RenderStats* stats = nullptr, double* kernelMs = nullptr);
   int Pending() const;
 

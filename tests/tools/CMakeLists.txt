@@ -7,6 +7,7 @@ fm_add_test(framemd5_test SOURCES framemd5_test.cpp LIBS fm_io)
 # Reads the videos back through libavformat and libavcodec.
 fm_add_test(video_writer_test SOURCES video_writer_test.cpp LIBS fm_io PkgConfig::LIBAV)
 fm_add_test(cli_parts_test SOURCES cli_parts_test.cpp LIBS fm_cli)
+fm_add_test(frame_source_test SOURCES frame_source_test.cpp LIBS fm_cli)
 
 # Run the built command on scenes written to a temporary directory.
 foreach(name cli_test cli_sequence_test)
@@ -31,6 +32,7 @@ target_compile_definitions(cli_tradeoff_test PRIVATE FM_FREEMORPH_EXE="$<TARGET_
 add_dependencies(cli_tradeoff_test freemorph)
 fm_add_test(labels_test SOURCES labels_test.cpp LIBS fm_cli)
 
-fm_add_test(cli_texture_test SOURCES cli_texture_test.cpp LIBS fm_io OpenImageIO::OpenImageIO)
+fm_add_test(cli_texture_test SOURCES cli_texture_test.cpp
+            LIBS fm_io fm_render_cuda OpenImageIO::OpenImageIO)
 target_compile_definitions(cli_texture_test PRIVATE FM_FREEMORPH_EXE="$<TARGET_FILE:freemorph>")
 add_dependencies(cli_texture_test freemorph)

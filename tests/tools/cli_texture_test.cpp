@@ -1,12 +1,14 @@
 // freemorph render on a textured clip: a chunked render gives the frames of a whole one, bit for
-// bit, whatever the thread count; the AOV file carries U and V; textured scenes refuse the CUDA
-// device; a texture that cannot be read is reported at its key with the file's name.
+// bit, whatever the thread count, and on the CUDA device too; the AOV file carries U and V;
+// `--device cuda` without a device is answered as for any scene; a texture that cannot be read
+// is reported at its key with the file's name.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
+#include "render_cuda/cuda_renderer.h"
 #include "tests/tools/cli_runner.h"
 #include "tests/tools/read_image.h"
 #include "tests/tools/temp_dir.h"
@@ -50,26 +52,41 @@ class Texture : public test::CliRunner {
     WriteText(Work("ball.yaml"), kClip);
   }
   std::string Bytes(const std::string& name) const { return ReadText(Work(name)); }
+
+  // Frames 0-5 whole, in the chunks 0-2 and 3-5 and frame 5 alone, on `device` at 2, 1, 3 and
+  // the default number of threads, must give the same PNG files; the texture moves, so frames 0
+  // and 5 differ.
+  void ExpectChunksEqualTheWhole(const std::string& device) const {
+    const std::vector<std::vector<std::string>> runs = {
+        {"-o", "whole/f.####.png", "--threads", "2"},
+        {"--frames", "0-2", "-o", "chunk/f.####.png", "--threads", "1"},
+        {"--frames", "3-5", "-o", "chunk/f.####.png", "--threads", "3"},
+        {"--frames", "5", "-o", "alone.png"}};
+    for (const std::vector<std::string>& run : runs) {
+      std::vector<std::string> args = {"render", "ball.yaml", "--device", device, "-q"};
+      args.insert(args.end(), run.begin(), run.end());
+      const Result r = Run(args);
+      ASSERT_EQ(r.code, 0) << device << ": " << r.err;
+    }
+    for (int f = 0; f <= 5; ++f) {
+      const std::string name = "f.000" + std::to_string(f) + ".png";
+      EXPECT_EQ(Bytes("whole/" + name), Bytes("chunk/" + name)) << device << " " << name;
+    }
+    EXPECT_EQ(Bytes("whole/f.0005.png"), Bytes("alone.png")) << device;
+    EXPECT_NE(Bytes("whole/f.0000.png"), Bytes("whole/f.0005.png")) << device;
+  }
 };
 
 TEST_F(Texture, ChunkedRendersGiveTheFramesOfAWholeOneAtAnyThreadCount) {
-  Result r = Run({"render", "ball.yaml", "-o", "whole/f.####.png", "--threads", "2", "-q"});
-  ASSERT_EQ(r.code, 0) << r.err;
-  r = Run({"render", "ball.yaml", "--frames", "0-2", "-o", "chunk/f.####.png", "--threads", "1",
-           "-q"});
-  ASSERT_EQ(r.code, 0) << r.err;
-  r = Run({"render", "ball.yaml", "--frames", "3-5", "-o", "chunk/f.####.png", "--threads", "3",
-           "-q"});
-  ASSERT_EQ(r.code, 0) << r.err;
-  r = Run({"render", "ball.yaml", "--frames", "5", "-o", "alone.png", "-q"});
-  ASSERT_EQ(r.code, 0) << r.err;
-  for (int f = 0; f <= 5; ++f) {
-    const std::string name = "f.000" + std::to_string(f) + ".png";
-    EXPECT_EQ(Bytes("whole/" + name), Bytes("chunk/" + name)) << name;
-  }
-  EXPECT_EQ(Bytes("whole/f.0005.png"), Bytes("alone.png"));
-  // The texture moved: the first and last frames differ.
-  EXPECT_NE(Bytes("whole/f.0000.png"), Bytes("whole/f.0005.png"));
+  ExpectChunksEqualTheWhole("cpu");
+}
+
+// On the device, the whole render and the chunks queue each frame while the one before is
+// written; the frame alone renders by itself.
+TEST_F(Texture, ChunkedRendersGiveTheFramesOfAWholeOneOnTheDevice) {
+  if (!CudaAvailable())
+    GTEST_SKIP() << CudaDeviceDescription() << "; textured frames on the device are not checked";
+  ExpectChunksEqualTheWhole("cuda");
 }
 
 TEST_F(Texture, TheAovFileCarriesTextureCoordinates) {
@@ -100,11 +117,15 @@ TEST_F(Texture, TheAovFileCarriesTextureCoordinates) {
   EXPECT_NEAR(v, 0.5, 0.08);
 }
 
-TEST_F(Texture, TexturedScenesRenderOnTheCpuOnly) {
-  const Result r = Run({"render", "ball.yaml", "--frames", "0", "--device", "cuda", "-o", "x.png"});
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_TRUE(Contains(r.err, "--device cpu")) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(Work("x.png")));
+TEST_F(Texture, CudaWithoutADeviceExitsSixAndWritesNothing) {
+  if (CudaAvailable()) GTEST_SKIP() << "a CUDA device is present: " << CudaDeviceDescription();
+  for (const char* frames : {"0", "0-5"}) {
+    const Result r = Run({"render", "ball.yaml", "--frames", frames, "--device", "cuda", "-o",
+                          "x.####.png", "--aov", "x.####.exr"});
+    EXPECT_EQ(r.code, 6) << frames << ": " << r.err;
+    EXPECT_TRUE(Contains(r.err, "no CUDA device")) << r.err;
+    EXPECT_EQ(WorkNames(), std::vector<std::string>{"ball.yaml"}) << frames;
+  }
 }
 
 TEST_F(Texture, AnUnreadableImageIsReportedAtItsKeyWithTheFileName) {

@@ -47,11 +47,14 @@ std::function<FrameBuffers(int, const std::atomic<bool>&)> FrameRenderer(
     const Clip& clip, const std::vector<int>& frames, const RenderSettings& settings,
     Device device) {
   auto textures = std::make_shared<ClipTextures>(clip, settings.threads);
-  return [&clip, &frames, settings, device, textures](int index, const std::atomic<bool>& stop) {
+  auto source = std::make_shared<FrameSource>(
+      device, settings, int(frames.size()), [&clip, &frames, textures](int index) {
+        return TexturedSceneAt(clip, *textures, frames[std::size_t(index)]);
+      });
+  return [source](int index, const std::atomic<bool>& stop) {
     RenderControl control;
     control.cancel = &stop;
-    const SceneData scene = TexturedSceneAt(clip, *textures, frames[std::size_t(index)]);
-    return RenderOn(device, scene, settings, control);
+    return source->Render(index, control).buffers;
   };
 }
 

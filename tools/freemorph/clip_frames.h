@@ -26,7 +26,8 @@ std::vector<int> SelectFrames(const Clip& clip, const std::optional<FrameSpec>& 
 void RenderSize(const Clip& clip, const RenderSettings& settings, int& width, int& height);
 
 // Renders frames[index] of the clip, stopping when `stop` is set: the producer of the frame
-// pipeline for commands that render a list of frames.
+// pipeline for commands that render every frame of a list, asked for in order (a FrameSource;
+// on CUDA the next frame renders while the caller uses this one).
 std::function<FrameBuffers(int, const std::atomic<bool>&)> FrameRenderer(
     const Clip& clip, const std::vector<int>& frames, const RenderSettings& settings,
     Device device = Device::Cpu);

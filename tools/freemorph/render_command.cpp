@@ -147,6 +147,15 @@ void RunRender(const std::string& clipPath, const RenderOptions& options, const 
     return p;
   };
 
+  // A frame's plan is made when first needed: at its turn, or before when the device looks
+  // ahead for the next frame to queue. Either way it is made once, on the rendering thread.
+  std::vector<std::optional<FramePlan>> plans(frames.size());
+  auto planAt = [&](int index) -> FramePlan& {
+    std::optional<FramePlan>& p = plans[std::size_t(index)];
+    if (!p) p = plan(frames[std::size_t(index)]);
+    return *p;
+  };
+
   std::optional<TileProgress> tiles;
   std::optional<FrameProgress> progress;
   if (count == 1) {
@@ -158,17 +167,21 @@ void RunRender(const std::string& clipPath, const RenderOptions& options, const 
   // Textured objects carry samples from the clip's first frame; frames render in order, so
   // the advection steps forward once per frame whatever frames were chosen.
   ClipTextures textures(clip, options.settings.threads);
+  FrameSource source(
+      options.device, options.settings, count,
+      [&](int index) { return TexturedSceneAt(clip, textures, frames[std::size_t(index)]); },
+      [&](int index) { return planAt(index).render; });
   const std::function<FrameItem(int, const std::atomic<bool>&)> produce =
       [&](int index, const std::atomic<bool>& stop) {
         FrameItem item;
-        item.plan = plan(frames[std::size_t(index)]);
+        item.plan = std::move(planAt(index));
         if (item.plan.render) {
           RenderControl control;
           control.cancel = &stop;
           if (tiles) control.progress = [&](int done, int all) { tiles->Show(done, all); };
-          const SceneData scene = TexturedSceneAt(clip, textures, item.plan.frame);
-          item.buffers = RenderOn(options.device, scene, options.settings, control);
-          if (options.labels) DrawObjectLabels(scene, *item.buffers);
+          RenderedFrame frame = source.Render(index, control);
+          if (options.labels) DrawObjectLabels(frame.scene, frame.buffers);
+          item.buffers = std::move(frame.buffers);
         }
         return item;
       };
