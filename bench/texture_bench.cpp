@@ -3,6 +3,8 @@
 // difference as a percentage of the untextured time, the texture pass (ApplyTextures) alone, the
 // textured pixel count, and a hash of the textured frame's RGBA and UV buffers (equal hashes: the
 // same bits).
+// Then, on one thread, the lookup's own share: UvLookup::Build over each textured object's whole
+// mesh, and UvLookup::At for every textured pixel.
 // Usage: texture_bench [--size WxH] [--threads N] [--repeat N] [--frame F] [CLIP]
 // CLIP defaults to clips/textured_mercury.yaml, the frame to the clip's first. Each configuration
 // is run once to warm up (the first also reads the image textures), then N times.
@@ -19,7 +21,9 @@
 #include "anim/clip.h"
 #include "anim/texturing.h"
 #include "bench/bench_args.h"
+#include "core/camera.h"
 #include "core/error.h"
+#include "core/texture_lookup.h"
 #include "render_cpu/renderer.h"
 #include "render_cpu/texture_pass.h"
 
@@ -123,6 +127,38 @@ int main(int argc, char** argv) {
     std::size_t samples = 0;
     for (const fm::TexturedObject& t : textured.textured) samples += t.mesh.positions.size();
 
+    // The lookup's share, on one thread: building a UvLookup of each textured object's whole mesh,
+    // and asking it about every textured pixel's hit point.
+    std::vector<std::pair<fm::Vec3<double>, fm::Vec3<double>>> queries;
+    std::vector<int> queryObject;
+    for (int j = 0; j < geometry.height; ++j)
+      for (int i = 0; i < geometry.width; ++i) {
+        const std::size_t idx = std::size_t(j) * std::size_t(geometry.width) + std::size_t(i);
+        const int object = geometry.object[idx];
+        if (object < 0 || object >= int(isTextured.size()) || !isTextured[std::size_t(object)])
+          continue;
+        const fm::Ray<double> ray = fm::CameraRay(sized.camera, i, j);
+        const float* n = &geometry.normal[idx * 3];
+        queries.push_back({ray.origin + double(geometry.depth[idx]) * ray.direction,
+                           glm::normalize(fm::Vec3<double>(n[0], n[1], n[2]))});
+        queryObject.push_back(object);
+      }
+    std::vector<fm::UvLookup> lookups(textured.textured.size());
+    std::vector<int> lookupOf(isTextured.size(), -1);
+    for (std::size_t k = 0; k < textured.textured.size(); ++k)
+      lookupOf[std::size_t(textured.textured[k].object)] = int(k);
+    const double buildMs = MedianMs(opt.repeat, [&] {
+      for (std::size_t k = 0; k < lookups.size(); ++k) lookups[k].Build(textured.textured[k].mesh);
+    });
+    std::size_t found = 0;
+    const double lookupMs = MedianMs(opt.repeat, [&] {
+      found = 0;
+      for (std::size_t q = 0; q < queries.size(); ++q)
+        found += lookups[std::size_t(lookupOf[std::size_t(queryObject[q])])]
+                     .At(queries[q].first, queries[q].second)
+                     .found;
+    });
+
     const char* name = std::strrchr(opt.clip.c_str(), '/');
     name = name ? name + 1 : opt.clip.c_str();
     std::printf("clip %s, frame %d, %dx%d, threads %d, median of %d (advection to the frame: %.0f ms)\n",
@@ -135,6 +171,9 @@ int main(int argc, char** argv) {
                 100.0 * (texturedMs - bareMs) / bareMs);
     std::printf("  (removed, with depth+normal+id  %9.2f ms)\n", buffersMs);
     std::printf("  ApplyTextures alone             %9.2f ms\n", std::max(passMs - copyMs, 0.0));
+    std::printf("  one thread: UvLookup::Build     %9.2f ms (whole meshes)\n", buildMs);
+    std::printf("  one thread: UvLookup::At        %9.2f ms = %.0f ns a pixel (%zu found)\n",
+                lookupMs, 1e6 * lookupMs / double(std::max<std::size_t>(queries.size(), 1)), found);
     std::printf("  hash of textured RGBA+UV        %016llx\n",
                 (unsigned long long)Hash(result.rgba, result.uv));
   } catch (const std::exception& e) {
