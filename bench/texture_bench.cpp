@@ -1,8 +1,8 @@
 // What texturing costs a frame: renders one frame of a clip with its textures and again with
 // them removed (`scene.textured.clear()`), and prints the median RenderFrame time of each, the
 // difference as a percentage of the untextured time, the texture pass (ApplyTextures) alone, the
-// textured pixel count, and a hash of the textured frame's RGBA and UV buffers (equal hashes: the
-// same bits).
+// textured pixel count, and a hash of the textured frame's RGBA and of the pass's UV (equal
+// hashes: the same bits). RenderFrame is timed as a video frame gets it, with no AOV.
 // Then, on one thread, the lookup's own share: UvLookup::Build over each textured object's whole
 // mesh, and UvLookup::At for every textured pixel.
 // Usage: texture_bench [--size WxH] [--threads N] [--repeat N] [--frame F] [CLIP]
@@ -113,6 +113,8 @@ int main(int argc, char** argv) {
     });
     // Copying the buffers is not the pass's work: take it out.
     const double copyMs = MedianMs(opt.repeat, [&] { scratch = geometry; });
+    scratch = geometry;
+    fm::ApplyTextures(sized, scratch, opt.threads);  // the frame's U, V, for the hash
 
     std::vector<char> isTextured;
     for (const fm::TexturedObject& t : textured.textured) {
@@ -175,7 +177,7 @@ int main(int argc, char** argv) {
     std::printf("  one thread: UvLookup::At        %9.2f ms = %.0f ns a pixel (%zu found)\n",
                 lookupMs, 1e6 * lookupMs / double(std::max<std::size_t>(queries.size(), 1)), found);
     std::printf("  hash of textured RGBA+UV        %016llx\n",
-                (unsigned long long)Hash(result.rgba, result.uv));
+                (unsigned long long)Hash(result.rgba, scratch.uv));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "texture_bench: %s\n", e.what());
     return 1;

@@ -1,6 +1,6 @@
 #pragma once
 // The buffers a render fills: linear RGBA always, depth, normal and object ids only when asked
-// for, texture coordinates when the scene has a textured object.
+// for (texture coordinates only where the scene has a textured object).
 #include <cstdint>
 #include <vector>
 
@@ -12,7 +12,7 @@ struct FrameBuffers {
   std::vector<float> depth;   // 1 per pixel (Z); empty unless requested
   std::vector<float> normal;  // 3 per pixel (N.X, N.Y, N.Z); empty unless requested
   std::vector<float> uv;      // 2 per pixel (U, V) where a textured object was hit, else 0; empty
-                              // unless the scene has a textured object
+                              // unless requested and the scene has a textured object
   std::vector<int> object;    // 1 per pixel: PixelResult::object (the scene's index of the
                               // object hit, −1 for none); empty unless requested
 

@@ -278,7 +278,7 @@ FrameBuffers RenderFrame(const SceneData& sceneIn, const RenderSettings& setting
     RenderAll<float>(scene, settings, tiling, control, textured, hits, out);
   else
     RenderAll<double>(scene, settings, tiling, control, textured, hits, out);
-  TextureHits(scene, hits, out, settings.threads);
+  TextureHits(scene, hits, out, settings.threads, settings.uv);
   return out;
 }
 

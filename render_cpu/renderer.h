@@ -24,6 +24,7 @@ struct RenderSettings {
   bool depth = false;   // fill FrameBuffers::depth
   bool normal = false;  // fill FrameBuffers::normal
   bool object = false;  // fill FrameBuffers::object
+  bool uv = false;      // fill FrameBuffers::uv (when the scene has a textured object)
 };
 
 // What a render evaluated, for benchmarks and `info`.

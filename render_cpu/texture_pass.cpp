@@ -237,7 +237,7 @@ void CheckSize(std::size_t size, std::size_t expected, const char* name) {
 }  // namespace
 
 void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
-                 FrameBuffers& frame, int threads) {
+                 FrameBuffers& frame, int threads, bool uv) {
   if (scene.textured.empty()) return;
   if (threads < 0) throw ValueError("thread count must not be negative");
   if (frame.width != scene.width || frame.height != scene.height ||
@@ -282,7 +282,7 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
     targets.emplace_back(t, scene.materials[std::size_t(material)]);
     targets.back().image = images[k];
   }
-  frame.uv.assign(2 * pixels, 0.0f);
+  if (uv) frame.uv.assign(2 * pixels, 0.0f);
   auto targetOfHit = [&](const TexturedHit& h) -> int {
     return h.object >= 0 && h.object < int(targetOf.size()) ? targetOf[std::size_t(h.object)]
                                                             : -1;
@@ -386,13 +386,15 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
       rgba[1] = float(c.y);
       rgba[2] = float(c.z);
       rgba[3] = 1.0f;
-      frame.uv[std::size_t(h.pixel) * 2 + 0] = float(hit.uv.x);
-      frame.uv[std::size_t(h.pixel) * 2 + 1] = float(hit.uv.y);
+      if (uv) {
+        frame.uv[std::size_t(h.pixel) * 2 + 0] = float(hit.uv.x);
+        frame.uv[std::size_t(h.pixel) * 2 + 1] = float(hit.uv.y);
+      }
     });
   });
 }
 
-void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads) {
+void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads, bool uv) {
   if (scene.textured.empty()) return;
   const std::size_t pixels =
       std::size_t(std::max(frame.width, 0)) * std::size_t(std::max(frame.height, 0));
@@ -413,7 +415,7 @@ void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads) {
     for (int c = 0; c < 3; ++c) h.normal[c] = frame.normal[idx * 3 + std::size_t(c)];
     hits.push_back(h);
   }
-  TextureHits(scene, hits, frame, threads);
+  TextureHits(scene, hits, frame, threads, uv);
 }
 
 }  // namespace fm

@@ -23,8 +23,8 @@ struct TexturedHit {
 };
 
 // `scene` is the scene at the frame's size (SizedScene). `frame` must hold depth, normal and
-// object ids; its uv buffer is filled (2 per pixel: u wrapped into [0, period), v; 0 where no
-// textured object was hit) and the RGBA of textured pixels replaced (alpha 1). The colour of a
+// object ids; the RGBA of textured pixels is replaced (alpha 1) and, when `uv`, the uv buffer
+// filled (2 per pixel: u wrapped into [0, period), v; 0 where no textured object was hit). The colour of a
 // textured pixel is the texture's linear RGB (decoded from sRGB where the file says so, or says
 // nothing and stores integers) shaded with the object's material, the texture standing in for
 // the material colour. Image textures are read once per process through OpenImageIO's
@@ -34,13 +34,13 @@ struct TexturedHit {
 // nothing needed, when the scene has no textured object. Throws IoError naming the file when an
 // image cannot be read, ValueError when `frame` lacks a buffer it needs or a textured entry names
 // no object; both are checked before any pixel changes. `threads` as RenderSettings::threads.
-void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads = 0);
+void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads = 0, bool uv = true);
 
 // The same pass on the hits alone, in any order (each pixel at most once): `frame` needs only
-// its rgba; its uv buffer is filled as above. A hit of an untextured object is left as it is.
+// its rgba; its uv buffer is filled as above when `uv`. A hit of an untextured object is left as it is.
 // Gives the same bits as ApplyTextures on buffers holding the same values. Throws as
 // ApplyTextures does, and ValueError for a hit beyond the frame, before any pixel changes.
 void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
-                 FrameBuffers& frame, int threads = 0);
+                 FrameBuffers& frame, int threads = 0, bool uv = true);
 
 }  // namespace fm

@@ -478,7 +478,7 @@ FrameBuffers CudaSequence::Wait(RenderStats* stats, double* kernelMs) {
   // A textured frame gets the CPU renderer's texture pass here, on the host; then only the
   // buffers asked for stay.
   if (slot.textured) {
-    ApplyTextures(scene, frame, settings.threads);
+    ApplyTextures(scene, frame, settings.threads, settings.uv);
     if (!settings.depth) frame.depth = {};
     if (!settings.normal) frame.normal = {};
     if (!settings.object) frame.object = {};

@@ -96,7 +96,7 @@ TEST(CudaRenderer, EveryClipMatchesTheCpu) {
         s.precision = precision;
         s.width = 97;  // partial cells and subcells at the right and bottom edges
         s.height = 61;
-        s.depth = s.normal = s.object = true;
+        s.depth = s.normal = s.object = s.uv = true;
         RenderStats cpuStats, gpuStats;
         RenderControl cpuControl, gpuControl;
         cpuControl.stats = &cpuStats;
@@ -224,20 +224,20 @@ TEST(CudaRenderer, TexturedFramesKeepOnlyTheBuffersAskedFor) {
   s.width = 80;
   s.height = 45;
   const FrameBuffers plain = RenderFrameCuda(scene, s);
-  s.depth = s.normal = s.object = true;
+  s.depth = s.normal = s.object = s.uv = true;
   const FrameBuffers full = RenderFrameCuda(scene, s);
   const std::size_t pixels = std::size_t(s.width) * std::size_t(s.height);
   EXPECT_TRUE(plain.depth.empty());
   EXPECT_TRUE(plain.normal.empty());
   EXPECT_TRUE(plain.object.empty());
-  EXPECT_EQ(pixels * 2, plain.uv.size());
+  EXPECT_TRUE(plain.uv.empty());
   EXPECT_EQ(pixels, full.depth.size());
   EXPECT_EQ(pixels * 3, full.normal.size());
   EXPECT_EQ(pixels, full.object.size());
+  EXPECT_EQ(pixels * 2, full.uv.size());
   EXPECT_TRUE(SameBits(plain.rgba, full.rgba));
-  EXPECT_TRUE(SameBits(plain.uv, full.uv));
   // Some pixels are textured: their coordinates are not all 0.
-  EXPECT_TRUE(std::any_of(plain.uv.begin(), plain.uv.end(), [](float x) { return x != 0.0f; }));
+  EXPECT_TRUE(std::any_of(full.uv.begin(), full.uv.end(), [](float x) { return x != 0.0f; }));
 }
 
 // A sequence of textured frames: each comes out of Wait textured, as a single render gives it.
@@ -252,7 +252,7 @@ TEST(CudaRenderer, SequenceTexturesEachFrameAsASingleRender) {
   RenderSettings s;
   s.width = 80;
   s.height = 45;
-  s.object = true;
+  s.object = s.uv = true;
   CudaSequence sequence(s);
   sequence.Submit(scenes[0]);
   for (int f = 0; f < n; ++f) {

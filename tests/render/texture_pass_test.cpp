@@ -268,12 +268,18 @@ TEST(TexturePass, RenderFrameTexturesAsThePassOnTheGeometryBuffers) {
         RenderSettings settings;
         settings.threads = threads;
         settings.tileSize = tile;
+        settings.uv = true;
         const FrameBuffers f = RenderFrame(scene, settings);
         EXPECT_EQ(f.rgba, expected.rgba) << threads << " threads, tile " << tile;
         EXPECT_EQ(f.uv, expected.uv) << threads << " threads, tile " << tile;
         EXPECT_FALSE(f.HasDepth());
         EXPECT_FALSE(f.HasNormal());
         EXPECT_TRUE(f.object.empty());
+        // Texture coordinates too are kept only when asked for; the colours do not change.
+        settings.uv = false;
+        const FrameBuffers beauty = RenderFrame(scene, settings);
+        EXPECT_EQ(beauty.rgba, expected.rgba) << threads << " threads, tile " << tile;
+        EXPECT_FALSE(beauty.HasUv());
       }
     }
   }

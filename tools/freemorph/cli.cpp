@@ -628,7 +628,7 @@ void ParseRender(ArgReader& reader, Invocation& inv) {
     throw UsageError("--output and --aov name the same file");
   if (SamePath(opt.hashPath, opt.beautyPath) || SamePath(opt.hashPath, opt.aovPath))
     throw UsageError("--hash names the same file as --output or --aov");
-  opt.settings.depth = opt.settings.normal = !opt.aovPath.empty();
+  opt.settings.depth = opt.settings.normal = opt.settings.uv = !opt.aovPath.empty();
 }
 
 void ParseEncode(ArgReader& reader, Invocation& inv) {
