@@ -234,12 +234,16 @@ TEST(TexturePass, ImageIsLookedUpByUvAndDecodedFromSrgb) {
   for (int q = 0; q < 4; ++q) EXPECT_GT(seen[q], 40) << "quadrant " << q;
 }
 
-TEST(TexturePass, OutputDoesNotDependOnTheThreadCount) {
+// Calls check(scene) on the 64×48 ball scene coloured by the checker, then by the quadrant image.
+template <class Check> void ForCheckerAndImage(const Check& check) {
   test::TempDir dir;
   const std::string path = (dir / "quadrants.png").string();
   Quadrants().Write(path);
-  for (const TextureSource& source : {Checker(), Image(path)}) {
-    const SceneData scene = BallScene(64, 48, source);
+  for (const TextureSource& source : {Checker(), Image(path)}) check(BallScene(64, 48, source));
+}
+
+TEST(TexturePass, OutputDoesNotDependOnTheThreadCount) {
+  ForCheckerAndImage([](const SceneData& scene) {
     const FrameBuffers geometry = Geometry(scene);
     FrameBuffers one = geometry;
     ApplyTextures(scene, one, 1);
@@ -249,18 +253,14 @@ TEST(TexturePass, OutputDoesNotDependOnTheThreadCount) {
       EXPECT_EQ(many.rgba, one.rgba) << threads << " threads";
       EXPECT_EQ(many.uv, one.uv) << threads << " threads";
     }
-  }
+  });
 }
 
 // RenderFrame hands the pass the textured pixels as the tiles render them (TexturedHit), with no
 // full-frame geometry buffers: the same bits as the pass on those buffers, whatever the threads
 // and tiles, and no buffer the settings did not ask for.
 TEST(TexturePass, RenderFrameTexturesAsThePassOnTheGeometryBuffers) {
-  test::TempDir dir;
-  const std::string path = (dir / "quadrants.png").string();
-  Quadrants().Write(path);
-  for (const TextureSource& source : {Checker(), Image(path)}) {
-    const SceneData scene = BallScene(64, 48, source);
+  ForCheckerAndImage([](const SceneData& scene) {
     FrameBuffers expected = Geometry(scene);
     ApplyTextures(scene, expected, 2);
     for (const int threads : {1, 2, 3}) {
@@ -282,7 +282,7 @@ TEST(TexturePass, RenderFrameTexturesAsThePassOnTheGeometryBuffers) {
         EXPECT_FALSE(beauty.HasUv());
       }
     }
-  }
+  });
 }
 
 TEST(TexturePass, UnreadableImageThrowsIoErrorNamingIt) {
