@@ -23,6 +23,8 @@
 namespace fm {
 namespace {
 
+// Hits a thread takes at a time: neighbours in a tile, so that lookups share cells and texture
+// tiles.
 constexpr std::size_t kHitsPerChunk = 2048;
 
 // How a file's stored values map to linear RGB, decided once per texture from its header: the
