@@ -116,11 +116,7 @@ int main(int argc, char** argv) {
     scratch = geometry;
     fm::ApplyTextures(sized, scratch, opt.threads);  // the frame's U, V, for the hash
 
-    std::vector<char> isTextured;
-    for (const fm::TexturedObject& t : textured.textured) {
-      if (t.object >= int(isTextured.size())) isTextured.resize(std::size_t(t.object) + 1, 0);
-      isTextured[std::size_t(t.object)] = 1;
-    }
+    const std::vector<char> isTextured = fm::TexturedObjects(textured);
     std::size_t texturedPixels = 0, hitPixels = 0;
     for (const int object : geometry.object) {
       hitPixels += object >= 0;

@@ -119,13 +119,9 @@ void RenderRect(const SceneView<T>& scene, const TraceSettings& trace, int width
       const std::size_t idx = std::size_t(j) * std::size_t(width) + std::size_t(i);
       if (sink.hits && px.object >= 0 && px.object < int(sink.textured->size()) &&
           (*sink.textured)[std::size_t(px.object)]) {
-        TexturedHit& h = sink.hits->emplace_back();
-        h.pixel = std::uint32_t(idx);
-        h.object = px.object;
-        h.depth = float(px.depth);
-        h.normal[0] = float(px.normal.x);
-        h.normal[1] = float(px.normal.y);
-        h.normal[2] = float(px.normal.z);
+        sink.hits->push_back(
+            {std::uint32_t(idx), px.object, float(px.depth),
+             {float(px.normal.x), float(px.normal.y), float(px.normal.z)}});
       }
       float* rgba = &out.rgba[idx * 4];
       rgba[0] = float(px.color.x);
@@ -263,12 +259,7 @@ FrameBuffers RenderFrame(const SceneData& sceneIn, const RenderSettings& setting
   if (settings.normal) out.normal.assign(pixels * 3, 0.0f);
   if (settings.object) out.object.assign(pixels, -1);
   // The texture pass gets the pixels of textured objects as the tiles render them.
-  std::vector<char> textured;
-  for (const TexturedObject& t : scene.textured) {
-    if (t.object < 0) continue;
-    if (t.object >= int(textured.size())) textured.resize(std::size_t(t.object) + 1, 0);
-    textured[std::size_t(t.object)] = 1;
-  }
+  const std::vector<char> textured = TexturedObjects(scene);
   std::vector<TexturedHit> hits;
 
   const int tile = settings.tileSize;

@@ -40,7 +40,8 @@ struct Decoding {
 };
 
 Decoding Srgb() {
-  static const auto table = std::make_shared<const TransferTable>([](double x) { return SrgbToLinear(x); });
+  static const auto table =
+      std::make_shared<const TransferTable>([](double x) { return SrgbToLinear(x); });
   return {table};
 }
 
@@ -396,6 +397,14 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
   });
 }
 
+std::vector<char> TexturedObjects(const SceneData& scene) {
+  if (scene.textured.empty()) return {};
+  std::vector<char> textured(scene.objects.size(), 0);
+  for (const TexturedObject& t : scene.textured)
+    if (t.object >= 0 && t.object < int(textured.size())) textured[std::size_t(t.object)] = 1;
+  return textured;
+}
+
 void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads, bool uv) {
   if (scene.textured.empty()) return;
   const std::size_t pixels =
@@ -403,19 +412,13 @@ void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads, boo
   CheckSize(frame.depth.size(), pixels, "depth");
   CheckSize(frame.normal.size(), 3 * pixels, "normal");
   CheckSize(frame.object.size(), pixels, "object");
-  std::vector<char> textured(scene.objects.size(), 0);
-  for (const TexturedObject& t : scene.textured)
-    if (t.object >= 0 && t.object < int(textured.size())) textured[std::size_t(t.object)] = 1;
+  const std::vector<char> textured = TexturedObjects(scene);
   std::vector<TexturedHit> hits;
   for (std::size_t idx = 0; idx < pixels; ++idx) {
     const int object = frame.object[idx];
     if (object < 0 || object >= int(textured.size()) || !textured[std::size_t(object)]) continue;
-    TexturedHit h;
-    h.pixel = std::uint32_t(idx);
-    h.object = object;
-    h.depth = frame.depth[idx];
-    for (int c = 0; c < 3; ++c) h.normal[c] = frame.normal[idx * 3 + std::size_t(c)];
-    hits.push_back(h);
+    const float* n = &frame.normal[idx * 3];
+    hits.push_back({std::uint32_t(idx), object, frame.depth[idx], {n[0], n[1], n[2]}});
   }
   TextureHits(scene, hits, frame, threads, uv);
 }

@@ -22,12 +22,16 @@ struct TexturedHit {
   float normal[3] = {0.0f, 0.0f, 0.0f};
 };
 
+// Per object of the scene: whether SceneData::textured colours it; empty when nothing is textured.
+// Entries naming no object of the scene are left for the pass to refuse.
+std::vector<char> TexturedObjects(const SceneData& scene);
+
 // `scene` is the scene at the frame's size (SizedScene). `frame` must hold depth, normal and
 // object ids; the RGBA of textured pixels is replaced (alpha 1) and, when `uv`, the uv buffer
-// filled (2 per pixel: u wrapped into [0, period), v; 0 where no textured object was hit). The colour of a
-// textured pixel is the texture's linear RGB (decoded from sRGB where the file says so, or says
-// nothing and stores integers) shaded with the object's material, the texture standing in for
-// the material colour. Image textures are read once per process through OpenImageIO's
+// filled (2 per pixel: u wrapped into [0, period), v; 0 where no textured object was hit). The
+// colour of a textured pixel is the texture's linear RGB (decoded from sRGB where the file says
+// so, or says nothing and stores integers; by TransferTable) shaded with the object's material,
+// the texture standing in for the material colour. Image textures are read once per process through OpenImageIO's
 // TextureSystem (re-read when the file changes) and filtered trilinearly with the pixel's
 // footprint on the surface (ray differentials); u wraps; v clamps on an angular chart whose v
 // stays in [0, 1] (a sphere's, ending at the poles) and wraps otherwise. Nothing is done, and
@@ -37,8 +41,8 @@ struct TexturedHit {
 void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads = 0, bool uv = true);
 
 // The same pass on the hits alone, in any order (each pixel at most once): `frame` needs only
-// its rgba; its uv buffer is filled as above when `uv`. A hit of an untextured object is left as it is.
-// Gives the same bits as ApplyTextures on buffers holding the same values. Throws as
+// its rgba; its uv buffer is filled as above when `uv`. A hit of an untextured object is left as
+// it is. Gives the same bits as ApplyTextures on buffers holding the same values. Throws as
 // ApplyTextures does, and ValueError for a hit beyond the frame, before any pixel changes.
 void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
                  FrameBuffers& frame, int threads = 0, bool uv = true);

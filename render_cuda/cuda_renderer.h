@@ -21,8 +21,9 @@ std::string CudaDeviceDescription();
 // Renders like RenderFrame, on the device, with the same outputs. `settings.tileSize` does not
 // apply (cells are the fixed 32×32 squares of core/cell_scene.h on both backends), and
 // `settings.threads` only to the texture pass: a scene with textured objects (SceneData::textured)
-// comes back with depth, normal and object ids, and ApplyTextures runs on them on the host, as in
-// RenderFrame; then depth and normal go unless asked for. `control.progress` is called once,
+// comes back with depth, normal and object ids, and ApplyTextures runs on them on the host (as
+// RenderFrame's pass does on its tiles' pixels); then depth, normal and object ids go unless asked
+// for, and U, V are kept only when asked for. `control.progress` is called once,
 // with (1, 1), when the frame is done. Throws NoDevice when no device can render, CudaError when
 // a CUDA call fails, ValueError for settings out of range, Cancelled when `control.cancel` is set
 // before the launch, and what ApplyTextures throws.

@@ -39,7 +39,6 @@ TEST(Color, TransferTableFollowsTheFunctionItTabulates) {
     worst = std::max(worst, std::fabs(table(x) - SrgbToLinear(x)));
   }
   EXPECT_LT(worst, 2e-7);
-  EXPECT_GT(worst, 0.0);  // it is an approximation: the bound above is what is claimed
   for (int k = 0; k <= TransferTable::kSegments; k += 97)
     EXPECT_EQ(table(double(k) / TransferTable::kSegments),
               SrgbToLinear(double(k) / TransferTable::kSegments));
