@@ -1,7 +1,5 @@
 #pragma once
-#include <algorithm>
 #include <cstdint>
-#include <vector>
 
 #include "fm_base.h"
 
@@ -22,29 +20,5 @@ template <class T> FM_CPU_GPU inline T SrgbToLinear(T x) {
 template <class T> FM_CPU_GPU inline std::uint8_t LinearToSrgb8(T x) {
   return std::uint8_t(LinearToSrgb(x) * T(255) + T(0.5));
 }
-
-// A transfer function on [0, 1] tabulated at kSegments + 1 evenly spaced points and interpolated
-// linearly between them: the per-pixel decode of filtered texture values, at a few nanoseconds
-// instead of a pow. For SrgbToLinear the error is below 2e-7 (a few units in the last place of a
-// float output; color_test measures it). Values beyond [0, 1] are clamped to it. Host code.
-class TransferTable {
- public:
-  static constexpr int kSegments = 4096;
-
-  template <class F> explicit TransferTable(const F& f) : table_(kSegments + 1) {
-    for (int k = 0; k <= kSegments; ++k) table_[std::size_t(k)] = f(double(k) / kSegments);
-  }
-
-  double operator()(double x) const {
-    const double t = Clamp(x, 0.0, 1.0) * kSegments;  // NaN stays NaN: Clamp keeps it
-    if (!(t >= 0.0)) return table_[0];
-    const int k = std::min(int(t), kSegments - 1);
-    const double f = t - double(k);
-    return table_[std::size_t(k)] + f * (table_[std::size_t(k) + 1] - table_[std::size_t(k)]);
-  }
-
- private:
-  std::vector<double> table_;
-};
 
 }  // namespace fm

@@ -8,7 +8,6 @@
 
 namespace fm {
 
-
 template <class T> struct PixelResult {
   Vec3<T> color;  // linear RGB
   T alpha;
@@ -19,10 +18,13 @@ template <class T> struct PixelResult {
   int object;
 };
 
+// The hit alone: the pixel's ray, and everything of the result but the colour of a hit (left 0),
+// with the material to shade it by. ShadePixel gives that colour; RenderPixel is the two.
 template <class T>
-FM_CPU_GPU inline PixelResult<T> RenderPixel(const SceneView<T>& scene, const TraceSettings& ts,
-                                             int i, int j) {
-  const Ray<T> ray = CameraRay(scene.camera, i, j);
+FM_CPU_GPU inline PixelResult<T> TracePixel(const SceneView<T>& scene, const TraceSettings& ts,
+                                            int i, int j, Ray<T>& ray,
+                                            MaterialView<T>& material) {
+  ray = CameraRay(scene.camera, i, j);
   // Free forms first, then morphs, then trees; only a strictly nearer hit replaces the current
   // one, so ties go to the earlier object.
   T nearest = Infinity<T>();
@@ -52,7 +54,6 @@ FM_CPU_GPU inline PixelResult<T> RenderPixel(const SceneView<T>& scene, const Tr
   }
   const Vec3<T> p = ray.origin + nearest * ray.direction;
   Vec3<T> n;
-  MaterialView<T> material;
   int id;
   if (hitObject < scene.objectCount) {
     const FreeFormView<T>& ff = scene.objects[hitObject];
@@ -70,12 +71,30 @@ FM_CPU_GPU inline PixelResult<T> RenderPixel(const SceneView<T>& scene, const Tr
     material = scene.materials[tree.material];
     id = tree.id;
   }
-  out.color = ShadeBlinnPhong(material, scene.lights, scene.lightCount, p, n, -ray.direction);
+  out.color = Vec3<T>(T(0));
   out.alpha = T(1);
   out.depth = nearest;
   out.normal = n;
   out.object = id >= 0 ? id : hitObject;
   return out;
+}
+
+// The Blinn–Phong colour of a hit TracePixel found.
+template <class T>
+FM_CPU_GPU inline Vec3<T> ShadePixel(const SceneView<T>& scene, const Ray<T>& ray,
+                                     const PixelResult<T>& hit, const MaterialView<T>& material) {
+  const Vec3<T> p = ray.origin + hit.depth * ray.direction;
+  return ShadeBlinnPhong(material, scene.lights, scene.lightCount, p, hit.normal, -ray.direction);
+}
+
+template <class T>
+FM_CPU_GPU inline PixelResult<T> RenderPixel(const SceneView<T>& scene, const TraceSettings& ts,
+                                             int i, int j) {
+  Ray<T> ray;
+  MaterialView<T> material;
+  PixelResult<T> px = TracePixel(scene, ts, i, j, ray, material);
+  if (px.object >= 0) px.color = ShadePixel(scene, ray, px, material);
+  return px;
 }
 
 }  // namespace fm

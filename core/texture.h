@@ -89,8 +89,8 @@ struct TextureMesh {
   double spacing = 0.0;             // the seeding spacing, in world units
 };
 
-// What colours a textured object: an image read through OpenImageIO's TextureSystem (wrapping in
-// u, clamped in v), or a checker of `checks` squares per unit of u and v.
+// What colours a textured object: an image (read through OpenImageIO's TextureSystem, filtered
+// by MipTexture; wrapping in u, clamped in v on a sphere's chart), or a checker of `checks` squares per unit of u and v.
 struct TextureSource {
   enum class Kind { Checker, Image } kind = Kind::Checker;
   std::string path;  // Image: as the loader resolved it

@@ -115,14 +115,22 @@ void RenderRect(const SceneView<T>& scene, const TraceSettings& trace, int width
                 const HitSink& sink, FrameBuffers& out) {
   for (int j = r.y0; j < r.y1; ++j) {
     for (int i = r.x0; i < r.x1; ++i) {
-      const PixelResult<T> px = RenderPixel(scene, trace, i, j);
+      Ray<T> ray;
+      MaterialView<T> material;
+      PixelResult<T> px = TracePixel(scene, trace, i, j, ray, material);
       const std::size_t idx = std::size_t(j) * std::size_t(width) + std::size_t(i);
+      bool shaded = px.object < 0;
       if (sink.hits && px.object >= 0 && px.object < int(sink.textured->size()) &&
           (*sink.textured)[std::size_t(px.object)]) {
-        sink.hits->push_back(
-            {std::uint32_t(idx), px.object, float(px.depth),
-             {float(px.normal.x), float(px.normal.y), float(px.normal.z)}});
+        const TexturedHit hit{std::uint32_t(idx), px.object, float(px.depth),
+                              {float(px.normal.x), float(px.normal.y), float(px.normal.z)}};
+        // The pass shades the pixel with its texture's colour: shading it here would be lost.
+        if (Colourable(hit)) {
+          sink.hits->push_back(hit);
+          shaded = true;
+        }
       }
+      if (!shaded) px.color = ShadePixel(scene, ray, px, material);
       float* rgba = &out.rgba[idx * 4];
       rgba[0] = float(px.color.x);
       rgba[1] = float(px.color.y);

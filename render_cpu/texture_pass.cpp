@@ -8,6 +8,8 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <filesystem>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -18,6 +20,7 @@
 #include "core/color.h"
 #include "core/error.h"
 #include "core/shading.h"
+#include "core/mip_texture.h"
 #include "core/texture_lookup.h"
 
 namespace fm {
@@ -27,27 +30,24 @@ namespace {
 // tiles.
 constexpr std::size_t kHitsPerChunk = 2048;
 
-// How a file's stored values map to linear RGB, decided once per texture from its header: the
-// transfer function tabulated (TransferTable), or none for linear data.
+// How a file's stored values map to linear RGB, decided once per texture from its header.
 struct Decoding {
-  std::shared_ptr<const TransferTable> table;  // null: linear
-  double gamma = 0.0;  // a power law's exponent, which goes on beyond 1 (sRGB: 0, clamped at 1)
+  enum class Kind { Linear, Srgb, Gamma } kind = Kind::Linear;
+  double gamma = 1.0;
 
+  // sRGB clamps to [0, 1]; a power law goes on beyond 1 (float data) and gives 0 below 0.
   double operator()(double x) const {
-    if (!table) return x;
-    return x > 1.0 && gamma > 0.0 ? std::pow(x, gamma) : (*table)(x);
+    switch (kind) {
+      case Kind::Srgb:
+        return SrgbToLinear(x);
+      case Kind::Gamma:
+        return x > 0.0 ? std::pow(x, gamma) : 0.0;
+      case Kind::Linear:
+        break;
+    }
+    return x;
   }
 };
-
-Decoding Srgb() {
-  static const auto table =
-      std::make_shared<const TransferTable>([](double x) { return SrgbToLinear(x); });
-  return {table};
-}
-
-Decoding Gamma(double g) {
-  return {std::make_shared<const TransferTable>([g](double x) { return std::pow(x, g); }), g};
-}
 
 // The file's colour space as OpenImageIO reports it ("sRGB", "Gamma2.2", "linear", ...); when it
 // names none we know, integer data is taken as sRGB (what 8-bit images hold) and float data as
@@ -55,69 +55,98 @@ Decoding Gamma(double g) {
 Decoding DecodingOf(const OIIO::ImageSpec& spec) {
   const std::string space = spec.get_string_attribute("oiio:ColorSpace");
   using OIIO::Strutil::istarts_with;
-  if (OIIO::Strutil::iequals(space, "sRGB")) return Srgb();
+  if (OIIO::Strutil::iequals(space, "sRGB")) return {Decoding::Kind::Srgb};
   for (const char* prefix : {"GammaCorrected", "Gamma"}) {
     if (istarts_with(space, prefix)) {
       const double g = OIIO::Strutil::stof(space.substr(std::string(prefix).size()));
-      if (g > 0.0 && IsFinite(g)) return Gamma(g);
+      if (g > 0.0 && IsFinite(g)) return {Decoding::Kind::Gamma, g};
     }
   }
   if (istarts_with(space, "lin") || OIIO::Strutil::icontains(space, "linear")) return {};
-  return spec.format.is_floating_point() ? Decoding{} : Srgb();
+  return spec.format.is_floating_point() ? Decoding{} : Decoding{Decoding::Kind::Srgb};
 }
 
-// One texture cache for the process, so that an image is read once for all the frames that use
-// it. Created on first use with fixed attributes; left for the process's exit to release.
+// The process's texture system: images are read through it (its file formats and its cache).
+// Created on first use with fixed attributes; left for the process's exit to release.
 OIIO::TextureSystem& Textures() {
   static OIIO::TextureSystem* const system = [] {
     OIIO::TextureSystem* ts = OIIO::TextureSystem::create(/*shared=*/false);
-    ts->attribute("automip", 1);            // MIP levels for plain images: minified lookups filter
     ts->attribute("unassociatedalpha", 1);  // colour as stored, not multiplied by alpha
-    ts->attribute("gray_to_rgb", 1);        // a grey image gives grey, not red
     ts->attribute("max_memory_MB", 512.0f);
     return ts;
   }();
   return *system;
 }
 
-// The calling thread's lookup state in the shared texture system.
-class ThreadInfo {
- public:
-  ThreadInfo() : info_(Textures().create_thread_info()) {}
-  ~ThreadInfo() { Textures().destroy_thread_info(info_); }
-  ThreadInfo(const ThreadInfo&) = delete;
-  ThreadInfo& operator=(const ThreadInfo&) = delete;
-  OIIO::TextureSystem::Perthread* Get() const { return info_; }
-
- private:
-  OIIO::TextureSystem::Perthread* info_;
-};
-
 std::string TrimmedError(std::string message, const char* fallback) {
   while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
   return message.empty() ? fallback : message;
 }
 
-struct ImageTexture {
-  OIIO::TextureSystem::TextureHandle* handle = nullptr;
-  Decoding decoding;
-};
-
-// Opens the image (re-reading it when it changed on disk since it was cached) or throws IoError.
-ImageTexture OpenImage(const std::string& path) {
+// Reads the image's first subimage through the texture system, decoded to linear RGB (a grey
+// image gives grey; channels beyond the third, alpha among them, are not colour), or throws
+// IoError.
+MipTexture ReadImage(const std::string& path) {
   OIIO::TextureSystem& ts = Textures();
   const OIIO::ustring name(path);
-  const OIIO::ImageSpec* spec = nullptr;
-  OIIO::TextureSystem::TextureHandle* handle = nullptr;
-  for (int attempt = 0; attempt < 2 && !spec; ++attempt) {
-    // First only if changed; then unconditionally, in case a failure was cached.
-    ts.invalidate(name, /*force=*/attempt > 0);
-    handle = ts.get_texture_handle(name);
-    spec = handle && ts.good(handle) ? ts.imagespec(handle) : nullptr;
-  }
+  ts.invalidate(name, /*force=*/true);  // read afresh: the file is new or has changed
+  OIIO::TextureSystem::TextureHandle* handle = ts.get_texture_handle(name);
+  const OIIO::ImageSpec* spec = handle && ts.good(handle) ? ts.imagespec(handle) : nullptr;
   if (!spec) throw IoError(path, TrimmedError(ts.geterror(), "cannot be read as a texture"));
-  ts.geterror();  // a failed first attempt leaves its message behind
-  return {handle, DecodingOf(*spec)};
+  if (spec->depth > 1) throw IoError(path, "is a volume image, not a 2D texture");
+  const int width = spec->width, height = spec->height, channels = spec->nchannels;
+  if (width <= 0 || height <= 0 || channels <= 0) throw IoError(path, "holds no texels");
+  std::vector<float> texels(std::size_t(width) * std::size_t(height) * std::size_t(channels));
+  OIIO::TextureOpt opt;
+  if (!ts.get_texels(handle, nullptr, opt, 0, spec->x, spec->x + width, spec->y,
+                     spec->y + height, spec->z, spec->z + 1, 0, channels, OIIO::TypeDesc::FLOAT,
+                     texels.data()))
+    throw IoError(path, TrimmedError(ts.geterror(), "its texels cannot be read"));
+  const Decoding decode = DecodingOf(*spec);
+  const int green = channels >= 3 ? 1 : 0, blue = channels >= 3 ? 2 : 0;
+  std::vector<float> rgb(std::size_t(width) * std::size_t(height) * 3);
+  for (std::size_t k = 0; k < rgb.size() / 3; ++k) {
+    const float* texel = &texels[k * std::size_t(channels)];
+    rgb[3 * k + 0] = float(decode(texel[0]));
+    rgb[3 * k + 1] = float(decode(texel[green]));
+    rgb[3 * k + 2] = float(decode(texel[blue]));
+  }
+  return MipTexture(width, height, std::move(rgb));
+}
+
+// Each image decoded and MIP-mapped once per process, and again when the file's modification
+// time or size changes (a file that cannot be stat'ed is read every time, so that its error is
+// the reader's).
+class ImageCache {
+ public:
+  std::shared_ptr<const MipTexture> Get(const std::string& path) {
+    std::error_code error;
+    const auto time = std::filesystem::last_write_time(path, error);
+    const std::uintmax_t size = error ? 0 : std::filesystem::file_size(path, error);
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (!error) {
+      const auto found = images_.find(path);
+      if (found != images_.end() && found->second.time == time && found->second.size == size)
+        return found->second.texture;
+    }
+    auto texture = std::make_shared<const MipTexture>(ReadImage(path));
+    if (!error) images_[path] = {time, size, texture};
+    return texture;
+  }
+
+ private:
+  struct Entry {
+    std::filesystem::file_time_type time;
+    std::uintmax_t size = 0;
+    std::shared_ptr<const MipTexture> texture;
+  };
+  std::mutex mutex_;
+  std::map<std::string, Entry> images_;
+};
+
+ImageCache& Images() {
+  static ImageCache cache;
+  return cache;
 }
 
 // Lookups kept from call to call, so that rebuilding one each frame reuses its storage instead of
@@ -150,7 +179,7 @@ struct Target {
   const TexturedObject* textured;
   std::unique_ptr<UvLookup> lookup;
   MaterialView<double> material;
-  ImageTexture image;
+  std::shared_ptr<const MipTexture> image;  // an image texture's texels
   // Per chart: whether t is clamped. An angular chart whose samples' v stays within [0, 1] is a
   // sphere's polar angle, whose image rows end at the poles; repeats along v (v beyond 1, a
   // cylinder's height, planar charts) tile.
@@ -197,16 +226,13 @@ Vec3<double> OnTangentPlane(const Ray<double>& ray, Vec3<double> p, Vec3<double>
 // depth or normal is unusable. What the lookup is asked and what its query box is made of.
 bool HitAt(const CameraView<double>& camera, int width, const TexturedHit& hit, int& i, int& j,
            Ray<double>& ray, Vec3<double>& p, Vec3<double>& n) {
-  const double depth = hit.depth;
-  if (!IsFinite(depth)) return false;
+  if (!Colourable(hit)) return false;
   n = Vec3<double>(hit.normal[0], hit.normal[1], hit.normal[2]);
-  const double length = glm::length(n);
-  if (!(length > 0.0) || !IsFinite(length)) return false;
-  n /= length;
+  n /= glm::length(n);
   i = int(hit.pixel % std::uint32_t(width));
   j = int(hit.pixel / std::uint32_t(width));
   ray = CameraRay(camera, i, j);
-  p = ray.origin + depth * ray.direction;
+  p = ray.origin + double(hit.depth) * ray.direction;
   return true;
 }
 
@@ -272,10 +298,10 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
                        std::to_string(material));
     targetOf[std::size_t(t.object)] = int(k);
   }
-  std::vector<ImageTexture> images(scene.textured.size());
+  std::vector<std::shared_ptr<const MipTexture>> images(scene.textured.size());
   for (std::size_t k = 0; k < scene.textured.size(); ++k)
     if (scene.textured[k].source.kind == TextureSource::Kind::Image)
-      images[k] = OpenImage(scene.textured[k].source.path);
+      images[k] = Images().Get(scene.textured[k].source.path);
 
   std::vector<Target> targets;
   targets.reserve(scene.textured.size());
@@ -343,14 +369,6 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
 
   std::atomic<int> next{0};
   OnThreads(count, [&] {
-    const ThreadInfo info;
-    OIIO::TextureSystem& ts = Textures();
-    OIIO::TextureOpt opt;
-    opt.swrap = OIIO::TextureOpt::WrapPeriodic;
-    // Trilinear MIP filtering, bilinear within a level: about half the cost of the default
-    // anisotropic bicubic lookup.
-    opt.mipmode = OIIO::TextureOpt::MipModeTrilinear;
-    opt.interpmode = OIIO::TextureOpt::InterpBilinear;
     forEachChunk(next, [&](const TexturedHit& h) {
       const int k = targetOfHit(h);
       if (k < 0) return;
@@ -360,25 +378,18 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
       Vec3<double> p, n;
       if (!HitAt(camera, frame.width, h, i, j, ray, p, n)) return;
       const UvHit hit = target.lookup->At(p, n);
-      if (!hit.found) return;
-
       const TextureSource& source = target.textured->source;
-      Vec3<double> color;
-      if (source.kind == TextureSource::Kind::Checker) {
+      Vec3<double> color = target.material.color;  // where the samples give no coordinates
+      if (hit.found && source.kind == TextureSource::Kind::Checker) {
         color = CheckerColor(source, hit.uv);
-      } else {
+      } else if (hit.found) {
         // The footprint: where the neighbouring pixels' rays meet the tangent plane.
         const Vec3<double> dPdx = OnTangentPlane(CameraRay(camera, i + 1, j), p, n);
         const Vec3<double> dPdy = OnTangentPlane(CameraRay(camera, i, j + 1), p, n);
-        opt.twrap = target.ClampV(hit.chart) ? OIIO::TextureOpt::WrapClamp
-                                             : OIIO::TextureOpt::WrapPeriodic;
-        float rgb[3] = {0.0f, 0.0f, 0.0f};
-        if (!ts.texture(target.image.handle, info.Get(), opt, float(hit.uv.x), float(hit.uv.y),
-                        float(glm::dot(hit.dUdP, dPdx)), float(glm::dot(hit.dVdP, dPdx)),
-                        float(glm::dot(hit.dUdP, dPdy)), float(glm::dot(hit.dVdP, dPdy)), 3, rgb))
-          throw IoError(source.path, TrimmedError(ts.geterror(), "texture lookup failed"));
-        const Decoding& decode = target.image.decoding;
-        color = {decode(rgb[0]), decode(rgb[1]), decode(rgb[2])};
+        color = target.image->Sample(
+            hit.uv.x, hit.uv.y, glm::dot(hit.dUdP, dPdx), glm::dot(hit.dVdP, dPdx),
+            glm::dot(hit.dUdP, dPdy), glm::dot(hit.dVdP, dPdy), TextureWrap::Periodic,
+            target.ClampV(hit.chart) ? TextureWrap::Clamp : TextureWrap::Periodic);
       }
       MaterialView<double> material = target.material;
       material.color = color;
@@ -389,7 +400,7 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
       rgba[1] = float(c.y);
       rgba[2] = float(c.z);
       rgba[3] = 1.0f;
-      if (uv) {
+      if (uv && hit.found) {
         frame.uv[std::size_t(h.pixel) * 2 + 0] = float(hit.uv.x);
         frame.uv[std::size_t(h.pixel) * 2 + 1] = float(hit.uv.y);
       }

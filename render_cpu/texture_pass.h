@@ -4,6 +4,7 @@
 // and their colour from the object's texture, and are shaded again with that colour in place of
 // the material's. Runs on the CPU whatever rendered the geometry; every pixel is independent, so
 // the result does not depend on the thread count.
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -22,19 +23,28 @@ struct TexturedHit {
   float normal[3] = {0.0f, 0.0f, 0.0f};
 };
 
+// Whether the texture pass colours the pixel of a hit: a finite depth and a normal of finite,
+// non-zero length. RenderFrame leaves the shading of those pixels to the pass.
+inline bool Colourable(const TexturedHit& hit) {
+  const double depth = hit.depth, x = hit.normal[0], y = hit.normal[1], z = hit.normal[2];
+  const double length2 = x * x + y * y + z * z;
+  return std::isfinite(depth) && length2 > 0.0 && std::isfinite(length2);
+}
+
 // Per object of the scene: whether SceneData::textured colours it; empty when nothing is textured.
 // Entries naming no object of the scene are left for the pass to refuse.
 std::vector<char> TexturedObjects(const SceneData& scene);
 
 // `scene` is the scene at the frame's size (SizedScene). `frame` must hold depth, normal and
-// object ids; the RGBA of textured pixels is replaced (alpha 1) and, when `uv`, the uv buffer
-// filled (2 per pixel: u wrapped into [0, period), v; 0 where no textured object was hit). The
-// colour of a textured pixel is the texture's linear RGB (decoded from sRGB where the file says
-// so, or says nothing and stores integers; by TransferTable) shaded with the object's material,
-// the texture standing in for the material colour. Image textures are read once per process through OpenImageIO's
-// TextureSystem (re-read when the file changes) and filtered trilinearly with the pixel's
-// footprint on the surface (ray differentials); u wraps; v clamps on an angular chart whose v
-// stays in [0, 1] (a sphere's, ending at the poles) and wraps otherwise. Nothing is done, and
+// object ids; the RGBA of textured pixels (Colourable ones) is replaced (alpha 1) and, when `uv`,
+// the uv buffer filled (2 per pixel: u wrapped into [0, period), v; 0 where no textured object
+// was hit). A textured pixel is shaded with the object's material, its colour replaced by the
+// texture's linear RGB; by the material's own where the samples give no coordinates. Image
+// textures are read once per process through OpenImageIO's TextureSystem (again when the file
+// changes), decoded to linear RGB (from sRGB where the file says so, or says nothing and stores
+// integers) and MIP-mapped, then filtered trilinearly (MipTexture) with the pixel's footprint on
+// the surface (ray differentials); u wraps; v clamps on an angular chart whose v stays in [0, 1]
+// (a sphere's, ending at the poles) and wraps otherwise. Nothing is done, and
 // nothing needed, when the scene has no textured object. Throws IoError naming the file when an
 // image cannot be read, ValueError when `frame` lacks a buffer it needs or a textured entry names
 // no object; both are checked before any pixel changes. `threads` as RenderSettings::threads.

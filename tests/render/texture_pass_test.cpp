@@ -234,6 +234,70 @@ TEST(TexturePass, ImageIsLookedUpByUvAndDecodedFromSrgb) {
   for (int q = 0; q < 4; ++q) EXPECT_GT(seen[q], 40) << "quadrant " << q;
 }
 
+// The mean texture colour of the pixels of quadrant q well inside it (as the test above picks
+// them), and how many there are.
+Vec3<double> MeanInQuadrant(const SceneData& scene, const FrameBuffers& frame, int q, int& count) {
+  Vec3<double> sum(0.0);
+  count = 0;
+  for (const Pixel& px : BallPixels(scene, frame)) {
+    const double fu = px.uv.x - std::floor(px.uv.x * 2.0) * 0.5;
+    const double fv = px.uv.y - std::floor(px.uv.y * 2.0) * 0.5;
+    if (px.sinTheta < 0.5 || glm::dot(px.n, px.toEye) < 0.3 || std::min(fu, 0.5 - fu) < 0.05 ||
+        std::min(fv, 0.5 - fv) < 0.05 || Quadrants::Of(px.uv.x, px.uv.y) != q)
+      continue;
+    const float* rgba = &frame.rgba[px.idx * 4];
+    // The shading is affine in the colour: undo it.
+    const Vec3<double> black = Shaded(scene, px, Vec3<double>(0.0));
+    sum += (Vec3<double>(rgba[0], rgba[1], rgba[2]) - black) /
+           (Shaded(scene, px, Vec3<double>(1.0)) - black);
+    ++count;
+  }
+  return count > 0 ? sum / double(count) : sum;
+}
+
+TEST(TexturePass, ImageIsReadAgainWhenTheFileChanges) {
+  test::TempDir dir;
+  const std::string path = (dir / "quadrants.png").string();
+  Quadrants first;
+  first.Write(path);
+  const SceneData scene = BallScene(64, 48, Image(path));
+  FrameBuffers frame = Geometry(scene);
+  ApplyTextures(scene, frame, 2);
+  int count = 0;
+  const Vec3<double> before = MeanInQuadrant(scene, frame, 0, count);
+  ASSERT_GT(count, 40);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(before[c], first.Linear(0)[c], 1e-5);
+
+  // The same name, other colours: the next pass reads the new file, not its cached copy.
+  Quadrants second;
+  for (int c = 0; c < 3; ++c) second.codes[0][c] = 255 - first.codes[0][c];
+  second.Write(path);
+  frame = Geometry(scene);
+  ApplyTextures(scene, frame, 2);
+  const Vec3<double> after = MeanInQuadrant(scene, frame, 0, count);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(after[c], second.Linear(0)[c], 1e-5);
+}
+
+TEST(TexturePass, GreyImageGivesGrey) {
+  test::TempDir dir;
+  const std::string path = (dir / "grey.png").string();
+  {
+    std::vector<unsigned char> pixels(32 * 32, 128);
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out);
+    ASSERT_TRUE(out->open(path, OIIO::ImageSpec(32, 32, 1, OIIO::TypeDesc::UINT8)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
+    ASSERT_TRUE(out->close());
+  }
+  const SceneData scene = BallScene(64, 48, Image(path));
+  FrameBuffers frame = Geometry(scene);
+  ApplyTextures(scene, frame, 2);
+  int count = 0;
+  const Vec3<double> mean = MeanInQuadrant(scene, frame, 0, count);
+  ASSERT_GT(count, 40);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean[c], SrgbDecode(128), 1e-5) << "channel " << c;
+}
+
 // Calls check(scene) on the 64×48 ball scene coloured by the checker, then by the quadrant image.
 template <class Check> void ForCheckerAndImage(const Check& check) {
   test::TempDir dir;
