@@ -102,6 +102,23 @@ UvLookup::CellRange UvLookup::Grid::Cells(Vec3<double> lo, Vec3<double> hi, int 
   return r;
 }
 
+UvLookup::CellRange UvLookup::Grid::CellOf(Vec3<double> p, int split) const {
+  // floor(x) ≥ 0 exactly when x ≥ 0, floor(x) ≤ last when x < last + 1, and then it is x
+  // truncated.
+  CellRange r;
+  const double perCell = split / cell;
+  for (int a = 0; a < 3; ++a) {
+    const double at = (p[a] - origin[a]) * perCell;
+    if (!(at >= 0.0 && at < double(dims[a] * split))) {  // outside the grid, or NaN
+      r.lo[0] = 1;
+      r.hi[0] = 0;
+      return r;
+    }
+    r.lo[a] = r.hi[a] = int(at);
+  }
+  return r;
+}
+
 // Counting sort of (cell, item) pairs: count per cell, prefix sums, place; items stay in index
 // order within a cell. `visit(place)` calls place(cell) for every pair.
 template <class Visit>
@@ -136,6 +153,8 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
     hi = glm::max(hi, mesh.positions[v]);
   }
   triangles_.clear();
+  planes_.clear();
+  triangleUvs_.clear();
   vertexNormals_.assign(mesh.positions.size(), Vec3<double>(0.0));
   triangleCells_.items.clear();
   vertexGrid_.items.clear();
@@ -168,6 +187,8 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
   }
 
   // Intact triangles and the area-weighted vertex normals they give.
+  planeReach_ = 0.0;
+  double ratio = 0.0;  // of heights, the most 1 − l_y − l_z can magnify the rounding of l_y, l_z
   for (const auto& t : mesh.triangles) {
     bool valid = true;
     for (int k = 0; k < 3; ++k) valid = valid && t[k] >= 0 && t[k] < n && usable_[t[k]];
@@ -187,9 +208,39 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
     tri.heights[0] = 1.0 / glm::length(tri.g1 + tri.g2);
     tri.heights[1] = 1.0 / glm::length(tri.g1);
     tri.heights[2] = 1.0 / glm::length(tri.g2);
-    for (int k = 0; k < 3; ++k) tri.v[k] = t[k];
     triangles_.push_back(tri);
+    const Vec3<double> fromOrigin = vertexGrid_.origin - a;
+    const Vec3<double> gradients[4] = {tri.normal, (tri.g1 + tri.g2) * tri.heights[0],
+                                       -tri.g1 * tri.heights[1], -tri.g2 * tri.heights[2]};
+    const double at[4] = {glm::dot(tri.normal, fromOrigin),
+                          tri.heights[0] * (glm::dot(tri.g1 + tri.g2, fromOrigin) - 1.0),
+                          -tri.heights[1] * glm::dot(tri.g1, fromOrigin),
+                          -tri.heights[2] * glm::dot(tri.g2, fromOrigin)};
+    TrianglePlanes planes;
+    for (int k = 0; k < 4; ++k) {
+      planes.dx[k] = float(gradients[k].x);
+      planes.dy[k] = float(gradients[k].y);
+      planes.dz[k] = float(gradients[k].z);
+      planes.at[k] = float(at[k]);
+    }
+    planes_.push_back(planes);
+    planeReach_ = Max(planeReach_, std::fabs(fromOrigin.x) + std::fabs(fromOrigin.y) +
+                                       std::fabs(fromOrigin.z) +
+                                       Max(tri.heights[0], Max(tri.heights[1], tri.heights[2])));
+    ratio = Max(ratio, tri.heights[0] / tri.heights[1] + tri.heights[0] / tri.heights[2]);
+    TriangleUv uv;
+    for (int k = 0; k < 3; ++k) uv.v[k] = t[k];
+    uv.chart = mesh.charts[std::size_t(t[0])];
+    uv.period = Period(uv.chart);
+    uv.ua = mesh.uvs[std::size_t(t[0])];
+    const Vec2<double> ub = mesh.uvs[std::size_t(t[1])], uc = mesh.uvs[std::size_t(t[2])];
+    uv.db = {Unwrap(ub.x, uv.ua.x, uv.period) - uv.ua.x, ub.y - uv.ua.y};
+    uv.dc = {Unwrap(uc.x, uv.ua.x, uv.period) - uv.ua.x, uc.y - uv.ua.y};
+    triangleUvs_.push_back(uv);
   }
+  // Float rounding of the planes, x' and their arithmetic, some 6 units in the last place of the
+  // magnitudes (doubled); and the exact bound's own, through the cancellation in l_x.
+  slack_ = 16.0 * 0x1p-24 + 0x1p-48 * (2.0 + ratio);
   for (Vec3<double>& m : vertexNormals_) {
     const double length = glm::length(m);
     m = length > 0.0 && IsFinite(length) ? m / length : Vec3<double>(0.0);
@@ -203,7 +254,7 @@ void UvLookup::FillVertices() {
   FillCells(vertexGrid_.Count(), vertexGrid_.start, vertexGrid_.items, [&](const auto& place) {
     for (int v = 0; v < int(positions.size()); ++v) {
       if (!usable_[std::size_t(v)]) continue;
-      const CellRange r = vertexGrid_.Cells(positions[std::size_t(v)], positions[std::size_t(v)]);
+      const CellRange r = vertexGrid_.CellOf(positions[std::size_t(v)]);
       place(vertexGrid_.Index(r.lo[0], r.lo[1], r.lo[2]), v);
     }
   });
@@ -220,6 +271,7 @@ void UvLookup::ForEachCellOfTriangle(int t, const Visit& visit) const {
   const CellRange& r = ranges_[std::size_t(t)];
   if (r.Empty()) return;
   const Triangle& tri = triangles_[std::size_t(t)];
+  const int* corners = triangleUvs_[std::size_t(t)].v;
   const std::vector<Vec3<double>>& positions = mesh_->positions;
   const double size = vertexGrid_.cell / kSplit;
   const double half = 0.5 * size + near_;  // the grown cell's half width
@@ -228,9 +280,9 @@ void UvLookup::ForEachCellOfTriangle(int t, const Visit& visit) const {
   // Vertices relative to the first cell's centre; edges.
   const Vec3<double> first = vertexGrid_.origin + Vec3<double>(0.5 * size) +
                              size * Vec3<double>(r.lo[0], r.lo[1], r.lo[2]);
-  const Vec3<double> v[3] = {positions[std::size_t(tri.v[0])] - first,
-                             positions[std::size_t(tri.v[1])] - first,
-                             positions[std::size_t(tri.v[2])] - first};
+  const Vec3<double> v[3] = {positions[std::size_t(corners[0])] - first,
+                             positions[std::size_t(corners[1])] - first,
+                             positions[std::size_t(corners[2])] - first};
   const Vec3<double> e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
   // Axis a = e × unit(k): the triangle projects onto [lo, hi] about the first cell's centre, the
   // cell at offset c onto c·a ± radius.
@@ -277,7 +329,7 @@ void UvLookup::FillTriangles() {
   blockOf.assign(vertexGrid_.Count(), -1);
   ranges_.resize(triangles_.size());
   for (std::size_t t = 0; t < triangles_.size(); ++t) {
-    const int* v = triangles_[t].v;
+    const int* v = triangleUvs_[t].v;
     const Vec3<double> a = positions[std::size_t(v[0])], b = positions[std::size_t(v[1])],
                        c = positions[std::size_t(v[2])];
     CellRange r = vertexGrid_.Cells(glm::min(a, glm::min(b, c)) - Vec3<double>(near_),
@@ -319,52 +371,96 @@ bool UvLookup::NormalAgrees(int vertex, Vec3<double> n) const {
   return glm::dot(m, n) > kVertexAgreement;
 }
 
-int UvLookup::NearestTriangle(const CellRange& cells, Vec3<double> p, Vec3<double> n, double limit,
+UvLookup::Probe UvLookup::ProbeOf(Vec3<double> p, Vec3<double> n) const {
+  Probe probe;
+  probe.p = p;
+  probe.n = n;
+  const Vec3<double> x = p - vertexGrid_.origin;
+  for (int a = 0; a < 3; ++a) {
+    probe.x[a] = float(x[a]);
+    probe.nf[a] = float(n[a]);
+  }
+  probe.slack = float(slack_ * (std::fabs(x.x) + std::fabs(x.y) + std::fabs(x.z) + planeReach_));
+  // The float dot product of two unit normals is within some 6 units in the last place of the
+  // exact one (doubled).
+  probe.facing = float(kTriangleAgreement) - 16.0f * 0x1p-24f * (std::fabs(probe.nf[0]) +
+                                                                  std::fabs(probe.nf[1]) +
+                                                                  std::fabs(probe.nf[2]));
+  return probe;
+}
+
+UvLookup::Bound UvLookup::BoundOf(const Probe& probe, int t) const {
+  const Triangle& tri = triangles_[std::size_t(t)];
+  if (!(glm::dot(tri.normal, probe.n) > kTriangleAgreement)) return {Infinity<double>(), false, {}};
+  const Vec3<double> ap = probe.p - tri.a;
+  const double h = glm::dot(ap, tri.normal);
+  const double ly = glm::dot(ap, tri.g1), lz = glm::dot(ap, tri.g2);
+  const double lx = 1.0 - ly - lz;
+  const double beyond =
+      Max(Max(-lx * tri.heights[0], -ly * tri.heights[1]), Max(-lz * tri.heights[2], 0.0));
+  return {h * h + beyond * beyond, beyond == 0.0, {lx, ly, lz}};
+}
+
+double UvLookup::LeastBound(const Probe& probe, int t) const {
+  const TrianglePlanes& tp = planes_[std::size_t(t)];
+  if (tp.dx[0] * probe.nf[0] + tp.dy[0] * probe.nf[1] + tp.dz[0] * probe.nf[2] < probe.facing)
+    return Infinity<double>();
+  // The height and the distances beyond the edges less their slack are at most the exact ones;
+  // (d + |d|)/2 is d above 0, else 0, without a branch.
+  float d[4];
+  for (int k = 0; k < 4; ++k) {
+    const float value =
+        tp.dx[k] * probe.x[0] + tp.dy[k] * probe.x[1] + tp.dz[k] * probe.x[2] + tp.at[k];
+    d[k] = (k == 0 ? std::fabs(value) : value) - probe.slack;
+    d[k] = 0.5f * (d[k] + std::fabs(d[k]));
+  }
+  const double h = d[0], e = Max(Max(d[1], d[2]), d[3]);
+  // Squares of floats are exact in double; less the rounding of the sum and of the exact bound's.
+  // An unknown (NaN) value rejects nothing.
+  return (h * h + e * e) * (1.0 - 0x1p-20);
+}
+
+int UvLookup::NearestTriangle(const CellRange& cells, const Probe& probe, double limit,
                               Vec3<double>& barycentric) const {
-  const std::vector<Vec3<double>>& positions = mesh_->positions;
+  const TriangleCells& tc = triangleCells_;
+  const int* items = tc.items.data();
   auto forEach = [&](auto&& visit) {
-    const TriangleCells& tc = triangleCells_;
     ForEachFineCell(cells, [&](std::size_t k) {
-      for (int item = tc.start[k]; item < tc.start[k + 1]; ++item)
-        visit(tc.items[std::size_t(item)]);
+      for (const int* t = items + tc.start[k]; t != items + tc.start[k + 1]; ++t) visit(*t);
     });
   };
-  // A lower bound of the squared distance from p to triangle t, exact when p projects into it:
-  // the height over the plane and, within the plane, the distance to the line of the edge the
-  // projection is beyond. Infinite for a triangle facing away.
-  auto bound = [&](int t, Vec3<double>& l, bool& inside) {
-    const Triangle& tri = triangles_[std::size_t(t)];
-    const Vec3<double> ap = p - tri.a;
-    const double h = glm::dot(ap, tri.normal);
-    l.y = glm::dot(ap, tri.g1);
-    l.z = glm::dot(ap, tri.g2);
-    l.x = 1.0 - l.y - l.z;
-    const double beyond =
-        Max(Max(-l.x * tri.heights[0], -l.y * tri.heights[1]), Max(-l.z * tri.heights[2], 0.0));
-    inside = beyond == 0.0;
-    const double agree = glm::dot(tri.normal, n);
-    return agree > kTriangleAgreement ? h * h + beyond * beyond : Infinity<double>();
-  };
-  // Ties go to the lower index, so that the answer does not depend on the visiting order.
+  // Ties go to the lower index, so that the answer does not depend on the visiting order. The
+  // float bounds of a cell's triangles first, a batch at a time without a branch on them, then
+  // the exact bound of those whose float bound does not exceed the least so far.
   double best2 = limit * limit;
   int nearest = -1;
-  bool nearestInside = false;
-  forEach([&](int t) {
-    Vec3<double> l;
-    bool inside;
-    const double b = bound(t, l, inside);
-    if (b < best2 || (b == best2 && nearest >= 0 && t < nearest)) {
-      best2 = b;
-      nearest = t;
-      nearestInside = inside;
-      barycentric = l;
+  ForEachFineCell(cells, [&](std::size_t k) {
+    constexpr int kBatch = 16;
+    double least[kBatch];
+    for (const int* t = items + tc.start[k], *end = items + tc.start[k + 1]; t < end;) {
+      const int count = int(std::min<std::ptrdiff_t>(end - t, kBatch));
+      for (int i = 0; i < count; ++i) least[i] = LeastBound(probe, t[i]);
+      for (int i = 0; i < count; ++i) {
+        if (least[i] > best2) continue;
+        const double b = BoundOf(probe, t[i]).squared;
+        if (b < best2 || (b == best2 && t[i] < nearest)) {
+          best2 = b;
+          nearest = t[i];
+        }
+      }
+      t += count;
     }
   });
-  if (nearest < 0 || nearestInside) return nearest;
+  if (nearest < 0) return -1;
+  const Bound least = BoundOf(probe, nearest);
+  barycentric = least.l;
+  if (least.inside) return nearest;
   // The least bound is not a distance: measure, then measure every triangle whose bound is
   // below the distance found (rare: p projects into none of them, as beside a crease).
+  const Vec3<double> p = probe.p;
+  const std::vector<Vec3<double>>& positions = mesh_->positions;
   auto exact = [&](int t, Vec3<double>& w) {
-    const int* v = triangles_[std::size_t(t)].v;
+    const int* v = triangleUvs_[std::size_t(t)].v;
     const Vec3<double> a = positions[std::size_t(v[0])], b = positions[std::size_t(v[1])],
                        c = positions[std::size_t(v[2])];
     w = ClosestBarycentric(p, a, b, c);
@@ -374,10 +470,7 @@ int UvLookup::NearestTriangle(const CellRange& cells, Vec3<double> p, Vec3<doubl
   best2 = exact(nearest, barycentric);
   const int first = nearest;
   forEach([&](int t) {
-    if (t == first) return;
-    Vec3<double> l;
-    bool inside;
-    if (bound(t, l, inside) > best2) return;
+    if (t == first || BoundOf(probe, t).squared > best2) return;
     Vec3<double> w;
     const double d2 = exact(t, w);
     if (d2 < best2 || (d2 == best2 && t < nearest)) {
@@ -394,11 +487,13 @@ UvHit UvLookup::At(Vec3<double> p, Vec3<double> n) const {
   if (!triangles_.empty()) {
     // Nearly always settled in p's own fine cell; else within 3, 9, … times near_, up to reach_:
     // a triangle within L of p is listed in a cell meeting the box p ± (L − near_).
+    const Probe probe = ProbeOf(p, n);
     Vec3<double> w;
     for (double limit = near_;; limit = std::min(3.0 * limit, reach_)) {
       const Vec3<double> grow(limit - near_);
-      const CellRange cells = vertexGrid_.Cells(p - grow, p + grow, kSplit);
-      const int t = cells.Empty() ? -1 : NearestTriangle(cells, p, n, limit, w);
+      const CellRange cells = limit == near_ ? vertexGrid_.CellOf(p, kSplit)
+                                             : vertexGrid_.Cells(p - grow, p + grow, kSplit);
+      const int t = cells.Empty() ? -1 : NearestTriangle(cells, probe, limit, w);
       if (t >= 0) return FromTriangle(t, w);
       if (limit >= reach_) break;
     }
@@ -408,25 +503,16 @@ UvHit UvLookup::At(Vec3<double> p, Vec3<double> n) const {
 
 UvHit UvLookup::FromTriangle(int t, Vec3<double> w) const {
   const Triangle& tri = triangles_[std::size_t(t)];
-  const int ia = tri.v[0], ib = tri.v[1], ic = tri.v[2];
-  const int chart = mesh_->charts[std::size_t(ia)];
-  const double period = Period(chart);
-  const Vec2<double> ua = mesh_->uvs[std::size_t(ia)];
-  // u of b and c unwrapped next to a's: a triangle across the seam interpolates through it.
-  const Vec2<double> db(Unwrap(mesh_->uvs[std::size_t(ib)].x, ua.x, period) - ua.x,
-                        mesh_->uvs[std::size_t(ib)].y - ua.y);
-  const Vec2<double> dc(Unwrap(mesh_->uvs[std::size_t(ic)].x, ua.x, period) - ua.x,
-                        mesh_->uvs[std::size_t(ic)].y - ua.y);
+  const TriangleUv& c = triangleUvs_[std::size_t(t)];
   UvHit hit;
   hit.found = true;
   hit.source = UvSource::Triangle;
-  hit.chart = chart;
-  const Vec2<double> uv = ua + w.y * db + w.z * dc;
-  hit.uv = {WrapU(uv.x, period), uv.y};
+  hit.chart = c.chart;
+  const Vec2<double> uv = c.ua + w.y * c.db + w.z * c.dc;
+  hit.uv = {WrapU(uv.x, c.period), uv.y};
   // The linear function with values 0, d1, d2 at a, b, c has gradient d1 g1 + d2 g2.
-  const Vec3<double> g1 = tri.g1, g2 = tri.g2;
-  hit.dUdP = db.x * g1 + dc.x * g2;
-  hit.dVdP = db.y * g1 + dc.y * g2;
+  hit.dUdP = c.db.x * tri.g1 + c.dc.x * tri.g2;
+  hit.dVdP = c.db.y * tri.g1 + c.dc.y * tri.g2;
   return hit;
 }
 

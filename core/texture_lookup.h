@@ -65,6 +65,7 @@ class UvLookup {
   UvHit At(Vec3<double> p, Vec3<double> n) const;
 
  private:
+  // What the exact bound reads of a triangle; what only the answer reads is in TriangleUv.
   struct Triangle {
     Vec3<double> a;       // the first vertex
     Vec3<double> normal;  // unit, (b − a) × (c − a)
@@ -72,7 +73,22 @@ class UvLookup {
     // vertex lies heights[i] from the line of the opposite edge.
     Vec3<double> g1, g2;
     double heights[3];
+  };
+  // The height over the plane and the signed distances beyond the lines of the three edges
+  // (where −l_i·heights[i] > 0), functions of x with unit gradients, in float about the vertex
+  // grid's origin: value[i] = dx[i]·x' + dy[i]·y' + dz[i]·z' + at[i], x' = x − origin. Lane 0's
+  // gradient is the normal. A bound from them costs a candidate one cache line and float
+  // arithmetic, and is at most the exact one: most candidates go no further.
+  struct alignas(64) TrianglePlanes {
+    float dx[4], dy[4], dz[4], at[4];
+  };
+  struct TriangleUv {
     int v[3];
+    int chart;
+    double period;
+    // a's coordinates; b's and c's less a's, u unwrapped next to a's (a triangle across the seam
+    // interpolates through it).
+    Vec2<double> ua, db, dc;
   };
   struct CellRange {
     int lo[3], hi[3];  // inclusive; empty when lo[0] > hi[0]
@@ -89,6 +105,8 @@ class UvLookup {
     void Fit(Vec3<double> lo, Vec3<double> hi, double cellSize);
     // The cells meeting the box, in a grid `split` times finer.
     CellRange Cells(Vec3<double> lo, Vec3<double> hi, int split = 1) const;
+    // Cells(p, p, split), without its floors.
+    CellRange CellOf(Vec3<double> p, int split = 1) const;
     std::size_t Index(int x, int y, int z) const {
       return (std::size_t(z) * std::size_t(dims[1]) + std::size_t(y)) * std::size_t(dims[0]) +
              std::size_t(x);
@@ -139,9 +157,31 @@ class UvLookup {
   void FillTriangles();
   double Period(int chart) const;
   bool NormalAgrees(int vertex, Vec3<double> n) const;
+  // A query point and normal, and what the float test takes of them: p less the vertex grid's
+  // origin and n in float, the slack of the planes' values there, the least facing that may
+  // pass the exact test's kTriangleAgreement.
+  struct Probe {
+    Vec3<double> p, n;
+    float x[3], nf[3];
+    float slack, facing;
+  };
+  Probe ProbeOf(Vec3<double> p, Vec3<double> n) const;
+  // A lower bound of the squared distance from the probe's point to triangle t, exact (`inside`)
+  // when the point projects into it: the height over the plane and, within the plane, the
+  // distance to the line of the edge the projection is beyond; l, the projection's barycentric
+  // coordinates. Infinite for a triangle facing away.
+  struct Bound {
+    double squared;
+    bool inside;
+    Vec3<double> l;
+  };
+  Bound BoundOf(const Probe& probe, int t) const;
+  // At most BoundOf(probe, t).squared, from the float planes; infinite where the triangle
+  // certainly faces away.
+  double LeastBound(const Probe& probe, int t) const;
   // The nearest triangle facing n among those listed in the fine cells `cells`, strictly within
   // `limit`, or −1.
-  int NearestTriangle(const CellRange& cells, Vec3<double> p, Vec3<double> n, double limit,
+  int NearestTriangle(const CellRange& cells, const Probe& probe, double limit,
                       Vec3<double>& barycentric) const;
   UvHit FromTriangle(int t, Vec3<double> barycentric) const;
   UvHit FromSamples(Vec3<double> p, Vec3<double> n) const;
@@ -151,6 +191,11 @@ class UvLookup {
   std::vector<char> usable_;                 // per vertex: finite, with uv and chart
   std::vector<Vec3<double>> vertexNormals_;  // unit, area-weighted; 0 without an intact triangle
   std::vector<Triangle> triangles_;          // the intact, non-degenerate ones
+  std::vector<TrianglePlanes> planes_;       // theirs, by the same index
+  std::vector<TriangleUv> triangleUvs_;
+  // How far the planes' float values may be from those the exact bound computes: slack_·(|x'|₁ +
+  // planeReach_).
+  double slack_ = 0.0, planeReach_ = 0.0;
   std::vector<CellRange> ranges_;            // per triangle: its fine cells (while building)
   std::vector<std::pair<std::uint32_t, int>> pairs_;  // (fine cell, triangle) (while building)
   CellRange window_;                         // the fine cells queries in the query box visit
