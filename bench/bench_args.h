@@ -83,13 +83,18 @@ inline Flag Switch(std::string name, bool& to, bool value = true) {
 }
 
 // Runs `run` once to warm up, then `repeat` times; the median wall time in milliseconds.
+// The wall-clock time of one run, in milliseconds.
+template <class Run> double ElapsedMs(const Run& run) {
+  const auto t0 = std::chrono::steady_clock::now();
+  run();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
 template <class Run> double MedianMs(int repeat, const Run& run) {
   std::vector<double> ms;
   for (int r = 0; r <= repeat; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    run();
-    const auto t1 = std::chrono::steady_clock::now();
-    if (r > 0) ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    const double elapsed = ElapsedMs(run);
+    if (r > 0) ms.push_back(elapsed);
   }
   std::sort(ms.begin(), ms.end());
   return ms[ms.size() / 2];

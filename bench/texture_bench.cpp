@@ -1,6 +1,7 @@
 // What texturing costs a frame: renders one frame of a clip with its textures and again with
-// them removed (`scene.textured.clear()`), and prints the median RenderFrame time of each, the
-// difference as a percentage of the untextured time, the texture pass (ApplyTextures) alone, the
+// them removed (`scene.textured.clear()`), the two alternately, and prints the median RenderFrame
+// time of each, what texturing adds as a share of the untextured time (the median over the
+// pairs, and their range), the texture pass (ApplyTextures) alone, the
 // textured pixel count, and a hash of the textured frame's RGBA and of the pass's UV (equal
 // hashes: the same bits). RenderFrame is timed as a video frame gets it, with no AOV.
 // Then, on one thread, the lookup's own share: UvLookup::Build over each textured object's whole
@@ -42,6 +43,7 @@ int Usage() {
   return 2;
 }
 
+using fm::bench::ElapsedMs;
 using fm::bench::MedianMs;
 
 // FNV-1a over the bytes of the buffers.
@@ -93,10 +95,24 @@ int main(int argc, char** argv) {
     settings.width = opt.width;
     settings.height = opt.height;
 
+    // Textured and untextured renders alternate, so that a machine growing slower or faster
+    // meanwhile affects both alike; what texturing adds is the median over the pairs.
     fm::FrameBuffers result;
-    const double texturedMs =
-        MedianMs(opt.repeat, [&] { result = fm::RenderFrame(textured, settings); });
-    const double bareMs = MedianMs(opt.repeat, [&] { (void)fm::RenderFrame(bare, settings); });
+    std::vector<double> texturedRuns, bareRuns, addedRuns;
+    for (int r = 0; r <= opt.repeat; ++r) {
+      const double t = ElapsedMs([&] { result = fm::RenderFrame(textured, settings); });
+      const double b = ElapsedMs([&] { (void)fm::RenderFrame(bare, settings); });
+      if (r == 0) continue;  // the warm-up pair
+      texturedRuns.push_back(t);
+      bareRuns.push_back(b);
+      addedRuns.push_back((t - b) / b);
+    }
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    const double texturedMs = median(texturedRuns), bareMs = median(bareRuns);
+    const double addedShare = median(addedRuns);
     // The geometry buffers ApplyTextures takes (a device render's way to the pass): their cost.
     fm::RenderSettings withBuffers = settings;
     withBuffers.depth = withBuffers.normal = withBuffers.object = true;
@@ -165,8 +181,10 @@ int main(int argc, char** argv) {
                 samples);
     std::printf("  RenderFrame, textures removed   %9.2f ms\n", bareMs);
     std::printf("  RenderFrame, textured           %9.2f ms\n", texturedMs);
-    std::printf("  texturing adds                  %9.2f ms = %+.1f%%\n", texturedMs - bareMs,
-                100.0 * (texturedMs - bareMs) / bareMs);
+    std::printf("  texturing adds                  %+8.1f%% (median over the pairs; %+.1f%% to %+.1f%%)\n",
+                100.0 * addedShare,
+                100.0 * *std::min_element(addedRuns.begin(), addedRuns.end()),
+                100.0 * *std::max_element(addedRuns.begin(), addedRuns.end()));
     std::printf("  (removed, with depth+normal+id  %9.2f ms)\n", buffersMs);
     std::printf("  ApplyTextures alone             %9.2f ms\n", std::max(passMs - copyMs, 0.0));
     std::printf("  one thread: UvLookup::Build     %9.2f ms (whole meshes)\n", buildMs);

@@ -9,6 +9,10 @@ namespace {
 // Grid cells at most: beyond it the cells grow (a 2^20-cell grid costs 8 MB of offsets).
 constexpr double kMaxCells = double(1 << 20);
 
+// Pieces of the triangles whose cell overlaps a parallel build tests at once: a few per thread,
+// so that unequal pieces even out.
+constexpr std::size_t kBuildPieces = 32;
+
 // Face normals within 60° of the query's, vertex normals within about 73°: the guards that keep
 // the far side of a thin sheet from lending its coordinates.
 constexpr double kTriangleAgreement = 0.5;
@@ -138,7 +142,8 @@ void UvLookup::Build(const TextureMesh& mesh) {
   Build(mesh, Vec3<double>(-Infinity<double>()), Vec3<double>(Infinity<double>()));
 }
 
-void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double> queryHi) {
+void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double> queryHi,
+                     const ParallelFor& parallel) {
   mesh_ = &mesh;
   const int n = int(mesh.positions.size());
   usable_.assign(mesh.positions.size(), 0);
@@ -246,7 +251,7 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
     m = length > 0.0 && IsFinite(length) ? m / length : Vec3<double>(0.0);
   }
   FillVertices();
-  FillTriangles();
+  FillTriangles(parallel);
 }
 
 void UvLookup::FillVertices() {
@@ -321,7 +326,7 @@ void UvLookup::ForEachCellOfTriangle(int t, const Visit& visit) const {
       }
 }
 
-void UvLookup::FillTriangles() {
+void UvLookup::FillTriangles(const ParallelFor& parallel) {
   const std::vector<Vec3<double>>& positions = mesh_->positions;
   // Each triangle's fine cells, and blocks for the vertex cells they fall in, numbered in cell
   // order.
@@ -350,13 +355,29 @@ void UvLookup::FillTriangles() {
   int blocks = 0;
   for (int& b : blockOf)
     if (b >= 0) b = blocks++;
-  // The overlap tests once, their (cell, triangle) pairs kept for the two passes of the sort.
-  pairs_.clear();
-  for (int t = 0; t < int(triangles_.size()); ++t)
-    ForEachCellOfTriangle(t, [&](std::size_t k) { pairs_.push_back({std::uint32_t(k), t}); });
+  // The overlap tests once, their (cell, triangle) pairs kept for the two passes of the sort; in
+  // pieces of consecutive triangles that may run at once, read back in order, so that the lists
+  // are the same however many ran.
+  const std::size_t triangles = triangles_.size();
+  const int pieces = parallel ? int(std::clamp<std::size_t>(triangles, 1, kBuildPieces)) : 1;
+  pairs_.resize(std::size_t(pieces));
+  auto fill = [&](int piece) {
+    std::vector<std::pair<std::uint32_t, int>>& out = pairs_[std::size_t(piece)];
+    out.clear();
+    const int first = int(triangles * std::size_t(piece) / std::size_t(pieces));
+    const int last = int(triangles * std::size_t(piece + 1) / std::size_t(pieces));
+    for (int t = first; t < last; ++t)
+      ForEachCellOfTriangle(t, [&](std::size_t k) { out.push_back({std::uint32_t(k), t}); });
+  };
+  if (pieces > 1) {
+    parallel(pieces, fill);
+  } else {
+    fill(0);
+  }
   FillCells(std::size_t(blocks) * kBlock, triangleCells_.start, triangleCells_.items,
             [&](const auto& place) {
-              for (const auto& [k, t] : pairs_) place(std::size_t(k), t);
+              for (int piece = 0; piece < pieces; ++piece)
+                for (const auto& [k, t] : pairs_[std::size_t(piece)]) place(std::size_t(k), t);
             });
 }
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -40,6 +41,10 @@ inline double WrapU(double u, double period) {
   return w < period ? w : 0.0;  // a tiny negative u rounds up to the period itself
 }
 
+// Runs work(k) for every k in [0, count), in any order and on any number of threads, and returns
+// once all have run: how a caller lends its threads to work in core, which has none of its own.
+using ParallelFor = std::function<void(int count, const std::function<void(int)>& work)>;
+
 class UvLookup {
  public:
   UvLookup() = default;
@@ -54,8 +59,11 @@ class UvLookup {
   // only where such a query looks for them (a frame's visible hit points need a fraction of the
   // mesh), and At answers bit for bit as after Build(mesh) for every p in the box. Outside the
   // box At may miss triangles.
-  void Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double> queryHi);
-  void Build(TextureMesh&&, Vec3<double>, Vec3<double>) = delete;
+  // `parallel`, when given, runs the build's independent pieces on the caller's threads; the
+  // lookup is the same whatever it does.
+  void Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double> queryHi,
+             const ParallelFor& parallel = nullptr);
+  void Build(TextureMesh&&, Vec3<double>, Vec3<double>, const ParallelFor& = nullptr) = delete;
 
   // The coordinates at surface point p with unit outward normal n: interpolated on the nearest
   // triangle within 1.5·spacing that faces within 60° of n; else the (1 − d²/R²)² blend,
@@ -154,7 +162,7 @@ class UvLookup {
   template <class Visit>
   void ForEachCellOfTriangle(int t, const Visit& visit) const;
   void FillVertices();
-  void FillTriangles();
+  void FillTriangles(const ParallelFor& parallel);
   double Period(int chart) const;
   bool NormalAgrees(int vertex, Vec3<double> n) const;
   // A query point and normal, and what the float test takes of them: p less the vertex grid's
@@ -197,7 +205,8 @@ class UvLookup {
   // planeReach_).
   double slack_ = 0.0, planeReach_ = 0.0;
   std::vector<CellRange> ranges_;            // per triangle: its fine cells (while building)
-  std::vector<std::pair<std::uint32_t, int>> pairs_;  // (fine cell, triangle) (while building)
+  // (fine cell, triangle) pairs, in pieces of consecutive triangles (while building)
+  std::vector<std::vector<std::pair<std::uint32_t, int>>> pairs_;
   CellRange window_;                         // the fine cells queries in the query box visit
 
   double reach_ = 0.0, radius_ = 0.0;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -188,9 +189,9 @@ struct Target {
   Target(const TexturedObject& t, const MaterialView<double>& m) : textured(&t), material(m) {}
 
   // Queries will be at points in [queryLo, queryHi] only.
-  void Build(Vec3<double> queryLo, Vec3<double> queryHi) {
+  void Build(Vec3<double> queryLo, Vec3<double> queryHi, const ParallelFor& parallel) {
     lookup = Lookups().Take();
-    lookup->Build(textured->mesh, queryLo, queryHi);
+    lookup->Build(textured->mesh, queryLo, queryHi, parallel);
     const TextureMesh& mesh = textured->mesh;
     clampV.assign(mesh.uPeriods.size(), 1);
     for (std::size_t c = 0; c < mesh.uPeriods.size(); ++c)
@@ -329,7 +330,7 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
 
   // The box of the points each target's lookup will be asked about (min and max, so the same
   // whatever thread saw which hit), then a lookup for each textured object in view, indexing
-  // only what those queries reach; the objects shared out among the threads.
+  // only what those queries reach; one object after another, each built on all the threads.
   const CameraView<double>& camera = scene.camera;
   std::vector<Vec3<double>> queryLo(targets.size(), Vec3<double>(Infinity<double>()));
   std::vector<Vec3<double>> queryHi(targets.size(), Vec3<double>(-Infinity<double>()));
@@ -360,12 +361,14 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
       }
     });
   }
-  std::atomic<int> nextTarget{0};
-  OnThreads(std::min(count, int(targets.size())), [&] {
-    for (int k; (k = nextTarget.fetch_add(1)) < int(targets.size());)
-      if (inView[std::size_t(k)])
-        targets[std::size_t(k)].Build(queryLo[std::size_t(k)], queryHi[std::size_t(k)]);
-  });
+  const ParallelFor parallel = [&](int pieces, const std::function<void(int)>& work) {
+    std::atomic<int> nextPiece{0};
+    OnThreads(std::min(count, pieces), [&] {
+      for (int k; (k = nextPiece.fetch_add(1)) < pieces;) work(k);
+    });
+  };
+  for (std::size_t k = 0; k < targets.size(); ++k)
+    if (inView[k]) targets[k].Build(queryLo[k], queryHi[k], parallel);
 
   std::atomic<int> next{0};
   OnThreads(count, [&] {

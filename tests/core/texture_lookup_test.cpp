@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <random>
+#include <thread>
 
 #include "core/polygonize.h"
 
@@ -479,6 +480,41 @@ TEST(UvLookup, QueryBoxBuildAnswersAsAFullOneInsideTheBox) {
   // On the far side, outside the box, the boxed lookup has no triangle to offer.
   EXPECT_EQ(full.At({0, 0, -1}, {0, 0, -1}).source, UvSource::Triangle);
   EXPECT_NE(boxed.At({0, 0, -1}, {0, 0, -1}).source, UvSource::Triangle);
+}
+
+// A build handed threads answers as one built alone, whatever order its pieces ran in.
+TEST(UvLookup, ParallelBuildAnswersAsASerialOne) {
+  const TextureMesh mesh = UnitSphere();
+  const Vec3<double> lo(-1.2), hi(1.2);
+  UvLookup serial;
+  serial.Build(mesh, lo, hi);
+  int calls = 0, largest = 0;
+  // The pieces last to first, on three threads taking every third.
+  const ParallelFor backwards = [&](int count, const std::function<void(int)>& work) {
+    ++calls;
+    largest = std::max(largest, count);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 3; ++t)
+      threads.emplace_back([&, t] {
+        for (int k = count - 1 - t; k >= 0; k -= 3) work(k);
+      });
+    for (std::thread& t : threads) t.join();
+  };
+  UvLookup parallel;
+  parallel.Build(mesh, lo, hi, backwards);
+  EXPECT_GE(calls, 1);
+  EXPECT_GT(largest, 3);  // split into pieces, more than the threads
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1.1, 1.1);
+  for (int k = 0; k < 3000; ++k) {
+    const Vec3<double> p(unit(rng), unit(rng), unit(rng));
+    const Vec3<double> n = glm::normalize(k % 5 == 0 ? -p : p);
+    const UvHit a = serial.At(p, n), b = parallel.At(p, n);
+    ASSERT_EQ(a.source, b.source) << k;
+    EXPECT_EQ(a.uv, b.uv);
+    EXPECT_EQ(a.dUdP, b.dUdP);
+    EXPECT_EQ(a.dVdP, b.dVdP);
+  }
 }
 
 }  // namespace
