@@ -1,7 +1,10 @@
 #include "core/texture_lookup.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 namespace fm {
 namespace {
@@ -17,6 +20,35 @@ constexpr std::size_t kBuildPieces = 32;
 // the far side of a thin sheet from lending its coordinates.
 constexpr double kTriangleAgreement = 0.5;
 constexpr double kVertexAgreement = 0.3;
+
+// Four floats in one register, GCC's and Clang's vector extension: the arithmetic is lane by lane,
+// rounded as the scalar expression would be.
+typedef float Float4 __attribute__((vector_size(16)));
+typedef std::int32_t Int4 __attribute__((vector_size(16)));
+constexpr Int4 kAbsFirst = {0x7fffffff, -1, -1, -1};  // the bits of |x| in the first lane only
+
+Float4 Load(const float (&lanes)[4]) {
+  Float4 v;
+  std::memcpy(&v, lanes, sizeof v);
+  return v;
+}
+
+void Store(float (&lanes)[4], Float4 v) { std::memcpy(lanes, &v, sizeof v); }
+
+Float4 Broadcast(float x) { return Float4{x, x, x, x}; }
+
+// Lane by lane a < b ? b : a, as Max: b where a is NaN.
+Float4 Max4(Float4 a, Float4 b) { return a < b ? b : a; }
+
+// The float planes' values at x' (x, y, z in every lane), each lane rounding as its scalar
+// expression would: the height in the first lane, the distances beyond the edges in the others.
+// Less the slack they are at most the exact ones; one below 0, or unknown (NaN), bounds nothing:
+// 0.
+Float4 PlaneDistances(const float (&dx)[4], const float (&dy)[4], const float (&dz)[4],
+                      const float (&at)[4], Float4 x, Float4 y, Float4 z, Float4 slack) {
+  const Float4 value = Load(dx) * x + Load(dy) * y + Load(dz) * z + Load(at);
+  return Max4(Float4{}, Float4(Int4(value) & kAbsFirst) - slack);
+}
 
 bool Finite(Vec3<double> v) { return IsFinite(v.x) && IsFinite(v.y) && IsFinite(v.z); }
 
@@ -170,6 +202,9 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
   radius_ = 2.0 * spacing;
   vertexGrid_.Fit(lo - Vec3<double>(radius_), hi + Vec3<double>(radius_), 2.0 * spacing);
   near_ = 0.2 * vertexGrid_.cell / kSplit;  // a tenth of the spacing unless the grid had to grow
+  nearLimit_ = FloatLimit(near_ * near_);
+  finePerCell_ = kSplit / vertexGrid_.cell;
+  for (int a = 0; a < 3; ++a) fineDims_[a] = double(vertexGrid_.dims[a] * kSplit);
   // At looks in the fine cells meeting p ± (limit − near_), limit ≤ reach_; Cells is monotone in
   // its bounds, so those of every p in the query box lie in these (a cell more each side spares
   // the argument any rounding).
@@ -397,20 +432,13 @@ UvLookup::Probe UvLookup::ProbeOf(Vec3<double> p, Vec3<double> n) const {
   probe.p = p;
   probe.n = n;
   const Vec3<double> x = p - vertexGrid_.origin;
-  for (int a = 0; a < 3; ++a) {
-    probe.x[a] = float(x[a]);
-    probe.nf[a] = float(n[a]);
-  }
-  probe.slack = float(slack_ * (std::fabs(x.x) + std::fabs(x.y) + std::fabs(x.z) + planeReach_));
-  // The float dot product of two unit normals is within some 6 units in the last place of the
-  // exact one (doubled).
-  probe.facing = float(kTriangleAgreement) - 16.0f * 0x1p-24f * (std::fabs(probe.nf[0]) +
-                                                                  std::fabs(probe.nf[1]) +
-                                                                  std::fabs(probe.nf[2]));
+  for (int a = 0; a < 3; ++a) Store(probe.x[a], Broadcast(float(x[a])));
+  const double slack = slack_ * (std::fabs(x.x) + std::fabs(x.y) + std::fabs(x.z) + planeReach_);
+  Store(probe.slack, Broadcast(float(slack)));
   return probe;
 }
 
-UvLookup::Bound UvLookup::BoundOf(const Probe& probe, int t) const {
+inline UvLookup::Bound UvLookup::BoundOf(const Probe& probe, int t) const {
   const Triangle& tri = triangles_[std::size_t(t)];
   if (!(glm::dot(tri.normal, probe.n) > kTriangleAgreement)) return {Infinity<double>(), false, {}};
   const Vec3<double> ap = probe.p - tri.a;
@@ -422,23 +450,23 @@ UvLookup::Bound UvLookup::BoundOf(const Probe& probe, int t) const {
   return {h * h + beyond * beyond, beyond == 0.0, {lx, ly, lz}};
 }
 
-double UvLookup::LeastBound(const Probe& probe, int t) const {
+float UvLookup::LeastDistance(const Probe& probe, int t) const {
   const TrianglePlanes& tp = planes_[std::size_t(t)];
-  if (tp.dx[0] * probe.nf[0] + tp.dy[0] * probe.nf[1] + tp.dz[0] * probe.nf[2] < probe.facing)
-    return Infinity<double>();
-  // The height and the distances beyond the edges less their slack are at most the exact ones;
-  // (d + |d|)/2 is d above 0, else 0, without a branch.
-  float d[4];
-  for (int k = 0; k < 4; ++k) {
-    const float value =
-        tp.dx[k] * probe.x[0] + tp.dy[k] * probe.x[1] + tp.dz[k] * probe.x[2] + tp.at[k];
-    d[k] = (k == 0 ? std::fabs(value) : value) - probe.slack;
-    d[k] = 0.5f * (d[k] + std::fabs(d[k]));
-  }
-  const double h = d[0], e = Max(Max(d[1], d[2]), d[3]);
-  // Squares of floats are exact in double; less the rounding of the sum and of the exact bound's.
-  // An unknown (NaN) value rejects nothing.
-  return (h * h + e * e) * (1.0 - 0x1p-20);
+  const Float4 d = PlaneDistances(tp.dx, tp.dy, tp.dz, tp.at, Load(probe.x[0]), Load(probe.x[1]),
+                                  Load(probe.x[2]), Load(probe.slack));
+  const Float4 m = Max4(d, __builtin_shufflevector(d, d, 2, 3, 0, 1));
+  return Max4(m, __builtin_shufflevector(m, m, 1, 0, 3, 2))[0];
+}
+
+float UvLookup::FloatLimit(double squared) {
+  // LeastDistance is m = max(h, e), h and e at most the height and distance beyond the edges
+  // BoundOf computes, so BoundOf's squared, their squares summed and rounded, is at least
+  // m²(1 − 2⁻⁵¹). m above the limit, at least √squared·(1 + 2⁻²⁰) (rounded up to a float), makes
+  // that exceed `squared`.
+  const double r = std::sqrt(squared) * (1.0 + 0x1p-19);
+  if (!(r < double(std::numeric_limits<float>::max()))) return Infinity<float>();
+  const float limit = float(r);  // rounded up: the next float where rounding went down
+  return double(limit) < r ? std::bit_cast<float>(std::bit_cast<std::uint32_t>(limit) + 1) : limit;
 }
 
 int UvLookup::NearestTriangle(const CellRange& cells, const Probe& probe, double limit,
@@ -451,21 +479,24 @@ int UvLookup::NearestTriangle(const CellRange& cells, const Probe& probe, double
     });
   };
   // Ties go to the lower index, so that the answer does not depend on the visiting order. The
-  // float bounds of a cell's triangles first, a batch at a time without a branch on them, then
-  // the exact bound of those whose float bound does not exceed the least so far.
+  // float distances of a cell's triangles first, a batch at a time without a branch on them,
+  // then the exact bound of those whose float distance does not show them beyond the least so
+  // far.
   double best2 = limit * limit;
+  float beyond = FloatLimit(best2);
   int nearest = -1;
   ForEachFineCell(cells, [&](std::size_t k) {
     constexpr int kBatch = 16;
-    double least[kBatch];
+    float least[kBatch];
     for (const int* t = items + tc.start[k], *end = items + tc.start[k + 1]; t < end;) {
       const int count = int(std::min<std::ptrdiff_t>(end - t, kBatch));
-      for (int i = 0; i < count; ++i) least[i] = LeastBound(probe, t[i]);
+      for (int i = 0; i < count; ++i) least[i] = LeastDistance(probe, t[i]);
       for (int i = 0; i < count; ++i) {
-        if (least[i] > best2) continue;
+        if (least[i] > beyond) continue;
         const double b = BoundOf(probe, t[i]).squared;
         if (b < best2 || (b == best2 && t[i] < nearest)) {
           best2 = b;
+          beyond = FloatLimit(best2);
           nearest = t[i];
         }
       }
@@ -503,6 +534,71 @@ int UvLookup::NearestTriangle(const CellRange& cells, const Probe& probe, double
   return best2 < limit * limit ? nearest : -1;
 }
 
+int UvLookup::NearestInOwnCell(const Probe& probe, Vec3<double>& barycentric) const {
+  // CellOf(p, kSplit) and its one fine cell, as ForEachFineCell would visit it.
+  const Vec3<double> p = probe.p;
+  unsigned at[3];
+  for (int a = 0; a < 3; ++a) {
+    const double x = (p[a] - vertexGrid_.origin[a]) * finePerCell_;
+    if (!(x >= 0.0 && x < fineDims_[a])) return -1;  // outside the grid, or NaN
+    at[a] = unsigned(int(x));
+  }
+  const int block = triangleCells_.blockOf[vertexGrid_.Index(
+      int(at[0] / kSplit), int(at[1] / kSplit), int(at[2] / kSplit))];
+  if (block < 0) return -1;
+  const std::size_t k =
+      std::size_t(block) * kBlock +
+      std::size_t(((at[2] % kSplit) * kSplit + at[1] % kSplit) * kSplit + at[0] % kSplit);
+  // NearestTriangle's search over one cell, a batch at a time: the float distances without a
+  // branch on them, then the exact bound of the least, which is nearly always the nearest; the
+  // others only when the next least float distance does not show them farther. Ties go to the
+  // lower index; the winner's bound is kept rather than computed again.
+  const int* items = triangleCells_.items.data();
+  double best2 = near_ * near_;
+  float beyond = nearLimit_;
+  int nearest = -1;
+  Bound least{};
+  auto consider = [&](int t) {
+    const Bound b = BoundOf(probe, t);
+    if (b.squared < best2 || (b.squared == best2 && t < nearest)) {
+      best2 = b.squared;
+      beyond = FloatLimit(best2);
+      nearest = t;
+      least = b;
+    }
+  };
+  for (const int *t = items + triangleCells_.start[k], *end = items + triangleCells_.start[k + 1];
+       t < end;) {
+    constexpr int kBatch = 16;
+    float distance[kBatch];
+    const int count = int(std::min<std::ptrdiff_t>(end - t, kBatch));
+    // The least float distance, at `first`, and the next least (never NaN).
+    float least1 = Infinity<float>(), least2 = Infinity<float>();
+    int first = 0;
+    for (int i = 0; i < count; ++i) {
+      const float d = distance[i] = LeastDistance(probe, t[i]);
+      least2 = Min(least2, Max(least1, d));
+      first = d < least1 ? i : first;
+      least1 = Min(least1, d);
+    }
+    if (least1 <= beyond) {
+      consider(t[first]);
+      if (least2 <= beyond) {
+        for (int i = 0; i < count; ++i)
+          if (i != first && distance[i] <= beyond) consider(t[i]);
+      }
+    }
+    t += count;
+  }
+  if (nearest < 0) return -1;
+  if (least.inside) {
+    barycentric = least.l;
+    return nearest;
+  }
+  const int cx = int(at[0]), cy = int(at[1]), cz = int(at[2]);
+  return NearestTriangle(CellRange{{cx, cy, cz}, {cx, cy, cz}}, probe, near_, barycentric);
+}
+
 UvHit UvLookup::At(Vec3<double> p, Vec3<double> n) const {
   if (vertexGrid_.items.empty() || !Finite(p)) return {};
   if (!triangles_.empty()) {
@@ -512,9 +608,13 @@ UvHit UvLookup::At(Vec3<double> p, Vec3<double> n) const {
     Vec3<double> w;
     for (double limit = near_;; limit = std::min(3.0 * limit, reach_)) {
       const Vec3<double> grow(limit - near_);
-      const CellRange cells = limit == near_ ? vertexGrid_.CellOf(p, kSplit)
-                                             : vertexGrid_.Cells(p - grow, p + grow, kSplit);
-      const int t = cells.Empty() ? -1 : NearestTriangle(cells, probe, limit, w);
+      int t;
+      if (limit == near_) {
+        t = NearestInOwnCell(probe, w);
+      } else {
+        const CellRange cells = vertexGrid_.Cells(p - grow, p + grow, kSplit);
+        t = cells.Empty() ? -1 : NearestTriangle(cells, probe, limit, w);
+      }
       if (t >= 0) return FromTriangle(t, w);
       if (limit >= reach_) break;
     }

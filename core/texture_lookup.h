@@ -165,13 +165,12 @@ class UvLookup {
   void FillTriangles(const ParallelFor& parallel);
   double Period(int chart) const;
   bool NormalAgrees(int vertex, Vec3<double> n) const;
-  // A query point and normal, and what the float test takes of them: p less the vertex grid's
-  // origin and n in float, the slack of the planes' values there, the least facing that may
-  // pass the exact test's kTriangleAgreement.
+  // A query point and normal, and what the float test takes of them, each in four lanes (one
+  // per plane): p less the vertex grid's origin in float, the slack of the planes' values there.
   struct Probe {
     Vec3<double> p, n;
-    float x[3], nf[3];
-    float slack, facing;
+    alignas(16) float x[3][4];
+    alignas(16) float slack[4];
   };
   Probe ProbeOf(Vec3<double> p, Vec3<double> n) const;
   // A lower bound of the squared distance from the probe's point to triangle t, exact (`inside`)
@@ -184,13 +183,19 @@ class UvLookup {
     Vec3<double> l;
   };
   Bound BoundOf(const Probe& probe, int t) const;
-  // At most BoundOf(probe, t).squared, from the float planes; infinite where the triangle
-  // certainly faces away.
-  double LeastBound(const Probe& probe, int t) const;
+  // From the float planes, the greater of the height and the distance beyond the edges, less
+  // their slack: at most the root of BoundOf(probe, t).squared, so that a value above
+  // FloatLimit(s) shows BoundOf(probe, t).squared > s. Whether the triangle faces n is left to
+  // BoundOf.
+  float LeastDistance(const Probe& probe, int t) const;
+  static float FloatLimit(double squared);
   // The nearest triangle facing n among those listed in the fine cells `cells`, strictly within
   // `limit`, or −1.
   int NearestTriangle(const CellRange& cells, const Probe& probe, double limit,
                       Vec3<double>& barycentric) const;
+  // The same for the cells CellOf(probe.p, kSplit) and limit near_, the first and nearly always
+  // the last search of At.
+  int NearestInOwnCell(const Probe& probe, Vec3<double>& barycentric) const;
   UvHit FromTriangle(int t, Vec3<double> barycentric) const;
   UvHit FromSamples(Vec3<double> p, Vec3<double> n) const;
   UvHit FromNearest(Vec3<double> p) const;
@@ -214,6 +219,8 @@ class UvLookup {
   // (a tenth of the spacing) in the fine cells, so that p's own fine cell lists every triangle
   // within near_ of p, which settles nearly every query.
   double near_ = 0.0;
+  double finePerCell_ = 1.0, fineDims_[3] = {0.0, 0.0, 0.0};  // of the fine cells: CellOf's
+  float nearLimit_ = 0.0f;                                    // FloatLimit(near_²)
   Grid vertexGrid_;
   TriangleCells triangleCells_;
 };
