@@ -170,6 +170,30 @@ void FillCells(std::size_t cells, std::vector<int>& start, std::vector<int>& ite
   start[0] = 0;
 }
 
+namespace {
+
+// How many pieces a build splits `count` items into: a few per thread when it has threads.
+int PieceCount(const ParallelFor& parallel, std::size_t count) {
+  return parallel ? int(std::clamp<std::size_t>(count, 1, kBuildPieces)) : 1;
+}
+
+// Calls work(piece, first, last) for the `pieces` runs of consecutive items of [0, count), on
+// the caller's threads when there is more than one.
+template <class Work>
+void RunPieces(const ParallelFor& parallel, int pieces, std::size_t count, const Work& work) {
+  auto run = [&](int piece) {
+    work(piece, count * std::size_t(piece) / std::size_t(pieces),
+         count * std::size_t(piece + 1) / std::size_t(pieces));
+  };
+  if (pieces > 1) {
+    parallel(pieces, run);
+  } else {
+    run(0);
+  }
+}
+
+}  // namespace
+
 void UvLookup::Build(const TextureMesh& mesh) {
   Build(mesh, Vec3<double>(-Infinity<double>()), Vec3<double>(Infinity<double>()));
 }
@@ -192,6 +216,7 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
   triangles_.clear();
   planes_.clear();
   triangleUvs_.clear();
+  ranges_.clear();
   vertexNormals_.assign(mesh.positions.size(), Vec3<double>(0.0));
   triangleCells_.items.clear();
   vertexGrid_.items.clear();
@@ -226,10 +251,11 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
     }
   }
 
-  // Intact triangles and the area-weighted vertex normals they give.
-  planeReach_ = 0.0;
-  double ratio = 0.0;  // of heights, the most 1 − l_y − l_z can magnify the rounding of l_y, l_z
-  for (const auto& t : mesh.triangles) {
+  // Intact triangles and the area-weighted vertex normals they give, in the mesh's order; then
+  // what the queries read of the triangles they may find, in pieces that may run at once.
+  keptTriangles_.clear();
+  for (int index = 0; index < int(mesh.triangles.size()); ++index) {
+    const auto& t = mesh.triangles[std::size_t(index)];
     bool valid = true;
     for (int k = 0; k < 3; ++k) valid = valid && t[k] >= 0 && t[k] < n && usable_[t[k]];
     if (!valid || mesh.charts[t[1]] != mesh.charts[t[0]] || mesh.charts[t[2]] != mesh.charts[t[0]])
@@ -239,45 +265,75 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
     const double n2 = glm::dot(cross, cross);
     if (!(n2 > 0.0) || !IsFinite(n2)) continue;
     for (int k = 0; k < 3; ++k) vertexNormals_[t[k]] += cross;
-    // The gradients of the barycentric coordinates: (e2 × N, N × e1) / |N|², N = e1 × e2.
-    Triangle tri;
-    tri.a = a;
-    tri.normal = cross / std::sqrt(n2);
-    tri.g1 = glm::cross(c - a, cross) / n2;
-    tri.g2 = glm::cross(cross, b - a) / n2;
-    tri.heights[0] = 1.0 / glm::length(tri.g1 + tri.g2);
-    tri.heights[1] = 1.0 / glm::length(tri.g1);
-    tri.heights[2] = 1.0 / glm::length(tri.g2);
-    triangles_.push_back(tri);
-    const Vec3<double> fromOrigin = vertexGrid_.origin - a;
-    const Vec3<double> gradients[4] = {tri.normal, (tri.g1 + tri.g2) * tri.heights[0],
-                                       -tri.g1 * tri.heights[1], -tri.g2 * tri.heights[2]};
-    const double at[4] = {glm::dot(tri.normal, fromOrigin),
-                          tri.heights[0] * (glm::dot(tri.g1 + tri.g2, fromOrigin) - 1.0),
-                          -tri.heights[1] * glm::dot(tri.g1, fromOrigin),
-                          -tri.heights[2] * glm::dot(tri.g2, fromOrigin)};
-    TrianglePlanes planes;
-    for (int k = 0; k < 4; ++k) {
-      planes.dx[k] = float(gradients[k].x);
-      planes.dy[k] = float(gradients[k].y);
-      planes.dz[k] = float(gradients[k].z);
-      planes.at[k] = float(at[k]);
+    // Its fine cells, those of its box grown by near_ that queries in the box visit; a triangle
+    // in none of them is never a candidate, and the lists of the others are the same without it.
+    CellRange r = vertexGrid_.Cells(glm::min(a, glm::min(b, c)) - Vec3<double>(near_),
+                                    glm::max(a, glm::max(b, c)) + Vec3<double>(near_), kSplit);
+    for (int k = 0; k < 3 && !r.Empty(); ++k) {
+      r.lo[k] = std::max(r.lo[k], window_.lo[k]);
+      r.hi[k] = std::min(r.hi[k], window_.hi[k]);
+      if (r.lo[k] > r.hi[k] || window_.Empty()) r = CellRange{{1, 0, 0}, {0, 0, 0}};
     }
-    planes_.push_back(planes);
-    planeReach_ = Max(planeReach_, std::fabs(fromOrigin.x) + std::fabs(fromOrigin.y) +
-                                       std::fabs(fromOrigin.z) +
-                                       Max(tri.heights[0], Max(tri.heights[1], tri.heights[2])));
-    ratio = Max(ratio, tri.heights[0] / tri.heights[1] + tri.heights[0] / tri.heights[2]);
-    TriangleUv uv;
-    for (int k = 0; k < 3; ++k) uv.v[k] = t[k];
-    uv.chart = mesh.charts[std::size_t(t[0])];
-    uv.period = Period(uv.chart);
-    uv.ua = mesh.uvs[std::size_t(t[0])];
-    const Vec2<double> ub = mesh.uvs[std::size_t(t[1])], uc = mesh.uvs[std::size_t(t[2])];
-    uv.db = {Unwrap(ub.x, uv.ua.x, uv.period) - uv.ua.x, ub.y - uv.ua.y};
-    uv.dc = {Unwrap(uc.x, uv.ua.x, uv.period) - uv.ua.x, uc.y - uv.ua.y};
-    triangleUvs_.push_back(uv);
+    if (r.Empty()) continue;
+    ranges_.push_back(r);
+    keptTriangles_.push_back(index);
   }
+  const std::size_t kept = keptTriangles_.size();
+  triangles_.resize(kept);
+  planes_.resize(kept);
+  triangleUvs_.resize(kept);
+  const int pieces = PieceCount(parallel, kept);
+  // Per piece, the most of planeReach_ and of the heights' ratio, the most 1 − l_y − l_z can
+  // magnify the rounding of l_y, l_z: maxima, the same whichever piece found them.
+  std::vector<double> reaches(std::size_t(pieces), 0.0), ratios(std::size_t(pieces), 0.0);
+  RunPieces(parallel, pieces, kept, [&](int piece, std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) {
+      const auto& t = mesh.triangles[std::size_t(keptTriangles_[i])];
+      const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]],
+                         c = mesh.positions[t[2]];
+      const Vec3<double> cross = glm::cross(b - a, c - a);
+      const double n2 = glm::dot(cross, cross);
+      // The gradients of the barycentric coordinates: (e2 × N, N × e1) / |N|², N = e1 × e2.
+      Triangle& tri = triangles_[i];
+      tri.a = a;
+      tri.normal = cross / std::sqrt(n2);
+      tri.g1 = glm::cross(c - a, cross) / n2;
+      tri.g2 = glm::cross(cross, b - a) / n2;
+      tri.heights[0] = 1.0 / glm::length(tri.g1 + tri.g2);
+      tri.heights[1] = 1.0 / glm::length(tri.g1);
+      tri.heights[2] = 1.0 / glm::length(tri.g2);
+      const Vec3<double> fromOrigin = vertexGrid_.origin - a;
+      const Vec3<double> gradients[4] = {tri.normal, (tri.g1 + tri.g2) * tri.heights[0],
+                                         -tri.g1 * tri.heights[1], -tri.g2 * tri.heights[2]};
+      const double at[4] = {glm::dot(tri.normal, fromOrigin),
+                            tri.heights[0] * (glm::dot(tri.g1 + tri.g2, fromOrigin) - 1.0),
+                            -tri.heights[1] * glm::dot(tri.g1, fromOrigin),
+                            -tri.heights[2] * glm::dot(tri.g2, fromOrigin)};
+      TrianglePlanes& planes = planes_[i];
+      for (int k = 0; k < 4; ++k) {
+        planes.dx[k] = float(gradients[k].x);
+        planes.dy[k] = float(gradients[k].y);
+        planes.dz[k] = float(gradients[k].z);
+        planes.at[k] = float(at[k]);
+      }
+      double& reach = reaches[std::size_t(piece)];
+      reach = Max(reach, std::fabs(fromOrigin.x) + std::fabs(fromOrigin.y) +
+                             std::fabs(fromOrigin.z) +
+                             Max(tri.heights[0], Max(tri.heights[1], tri.heights[2])));
+      double& ratio = ratios[std::size_t(piece)];
+      ratio = Max(ratio, tri.heights[0] / tri.heights[1] + tri.heights[0] / tri.heights[2]);
+      TriangleUv& uv = triangleUvs_[i];
+      for (int k = 0; k < 3; ++k) uv.v[k] = t[k];
+      uv.chart = mesh.charts[std::size_t(t[0])];
+      uv.period = Period(uv.chart);
+      uv.ua = mesh.uvs[std::size_t(t[0])];
+      const Vec2<double> ub = mesh.uvs[std::size_t(t[1])], uc = mesh.uvs[std::size_t(t[2])];
+      uv.db = {Unwrap(ub.x, uv.ua.x, uv.period) - uv.ua.x, ub.y - uv.ua.y};
+      uv.dc = {Unwrap(uc.x, uv.ua.x, uv.period) - uv.ua.x, uc.y - uv.ua.y};
+    }
+  });
+  planeReach_ = *std::max_element(reaches.begin(), reaches.end());
+  const double ratio = *std::max_element(ratios.begin(), ratios.end());
   // Float rounding of the planes, x' and their arithmetic, some 6 units in the last place of the
   // magnitudes (doubled); and the exact bound's own, through the cancellation in l_x.
   slack_ = 16.0 * 0x1p-24 + 0x1p-48 * (2.0 + ratio);
@@ -362,26 +418,10 @@ void UvLookup::ForEachCellOfTriangle(int t, const Visit& visit) const {
 }
 
 void UvLookup::FillTriangles(const ParallelFor& parallel) {
-  const std::vector<Vec3<double>>& positions = mesh_->positions;
-  // Each triangle's fine cells, and blocks for the vertex cells they fall in, numbered in cell
-  // order.
+  // Blocks for the vertex cells the triangles' fine cells fall in, numbered in cell order.
   std::vector<int>& blockOf = triangleCells_.blockOf;
   blockOf.assign(vertexGrid_.Count(), -1);
-  ranges_.resize(triangles_.size());
-  for (std::size_t t = 0; t < triangles_.size(); ++t) {
-    const int* v = triangleUvs_[t].v;
-    const Vec3<double> a = positions[std::size_t(v[0])], b = positions[std::size_t(v[1])],
-                       c = positions[std::size_t(v[2])];
-    CellRange r = vertexGrid_.Cells(glm::min(a, glm::min(b, c)) - Vec3<double>(near_),
-                                    glm::max(a, glm::max(b, c)) + Vec3<double>(near_), kSplit);
-    // Cells no query visits need not list the triangle: the lists of the others are unchanged.
-    for (int k = 0; k < 3 && !r.Empty(); ++k) {
-      r.lo[k] = std::max(r.lo[k], window_.lo[k]);
-      r.hi[k] = std::min(r.hi[k], window_.hi[k]);
-      if (r.lo[k] > r.hi[k] || window_.Empty()) r = CellRange{{1, 0, 0}, {0, 0, 0}};
-    }
-    ranges_[t] = r;
-    if (r.Empty()) continue;
+  for (const CellRange& r : ranges_) {
     for (int z = r.lo[2] / kSplit; z <= r.hi[2] / kSplit; ++z)
       for (int y = r.lo[1] / kSplit; y <= r.hi[1] / kSplit; ++y)
         for (int x = r.lo[0] / kSplit; x <= r.hi[0] / kSplit; ++x)
@@ -393,22 +433,15 @@ void UvLookup::FillTriangles(const ParallelFor& parallel) {
   // The overlap tests once, their (cell, triangle) pairs kept for the two passes of the sort; in
   // pieces of consecutive triangles that may run at once, read back in order, so that the lists
   // are the same however many ran.
-  const std::size_t triangles = triangles_.size();
-  const int pieces = parallel ? int(std::clamp<std::size_t>(triangles, 1, kBuildPieces)) : 1;
+  const int pieces = PieceCount(parallel, triangles_.size());
   pairs_.resize(std::size_t(pieces));
-  auto fill = [&](int piece) {
-    std::vector<std::pair<std::uint32_t, int>>& out = pairs_[std::size_t(piece)];
-    out.clear();
-    const int first = int(triangles * std::size_t(piece) / std::size_t(pieces));
-    const int last = int(triangles * std::size_t(piece + 1) / std::size_t(pieces));
-    for (int t = first; t < last; ++t)
-      ForEachCellOfTriangle(t, [&](std::size_t k) { out.push_back({std::uint32_t(k), t}); });
-  };
-  if (pieces > 1) {
-    parallel(pieces, fill);
-  } else {
-    fill(0);
-  }
+  RunPieces(parallel, pieces, triangles_.size(),
+            [&](int piece, std::size_t first, std::size_t last) {
+              std::vector<std::pair<std::uint32_t, int>>& out = pairs_[std::size_t(piece)];
+              out.clear();
+              for (int t = int(first); t < int(last); ++t)
+                ForEachCellOfTriangle(t, [&](std::size_t k) { out.push_back({std::uint32_t(k), t}); });
+            });
   FillCells(std::size_t(blocks) * kBlock, triangleCells_.start, triangleCells_.items,
             [&](const auto& place) {
               for (int piece = 0; piece < pieces; ++piece)

@@ -203,13 +203,15 @@ class UvLookup {
   const TextureMesh* mesh_ = nullptr;
   std::vector<char> usable_;                 // per vertex: finite, with uv and chart
   std::vector<Vec3<double>> vertexNormals_;  // unit, area-weighted; 0 without an intact triangle
-  std::vector<Triangle> triangles_;          // the intact, non-degenerate ones
+  // The intact, non-degenerate ones that a query in the box may find, in the mesh's order
+  std::vector<Triangle> triangles_;
   std::vector<TrianglePlanes> planes_;       // theirs, by the same index
   std::vector<TriangleUv> triangleUvs_;
   // How far the planes' float values may be from those the exact bound computes: slack_·(|x'|₁ +
   // planeReach_).
   double slack_ = 0.0, planeReach_ = 0.0;
   std::vector<CellRange> ranges_;            // per triangle: its fine cells (while building)
+  std::vector<int> keptTriangles_;           // per triangle: its index in the mesh (while building)
   // (fine cell, triangle) pairs, in pieces of consecutive triangles (while building)
   std::vector<std::vector<std::pair<std::uint32_t, int>>> pairs_;
   CellRange window_;                         // the fine cells queries in the query box visit
