@@ -287,6 +287,7 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
   // magnify the rounding of l_y, l_z: maxima, the same whichever piece found them.
   std::vector<double> reaches(std::size_t(pieces), 0.0), ratios(std::size_t(pieces), 0.0);
   RunPieces(parallel, pieces, kept, [&](int piece, std::size_t first, std::size_t last) {
+    double reach = 0.0, ratio = 0.0;  // kept apart until the end: neighbours share cache lines
     for (std::size_t i = first; i < last; ++i) {
       const auto& t = mesh.triangles[std::size_t(keptTriangles_[i])];
       const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]],
@@ -316,11 +317,9 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
         planes.dz[k] = float(gradients[k].z);
         planes.at[k] = float(at[k]);
       }
-      double& reach = reaches[std::size_t(piece)];
       reach = Max(reach, std::fabs(fromOrigin.x) + std::fabs(fromOrigin.y) +
                              std::fabs(fromOrigin.z) +
                              Max(tri.heights[0], Max(tri.heights[1], tri.heights[2])));
-      double& ratio = ratios[std::size_t(piece)];
       ratio = Max(ratio, tri.heights[0] / tri.heights[1] + tri.heights[0] / tri.heights[2]);
       TriangleUv& uv = triangleUvs_[i];
       for (int k = 0; k < 3; ++k) uv.v[k] = t[k];
@@ -331,6 +330,8 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
       uv.db = {Unwrap(ub.x, uv.ua.x, uv.period) - uv.ua.x, ub.y - uv.ua.y};
       uv.dc = {Unwrap(uc.x, uv.ua.x, uv.period) - uv.ua.x, uc.y - uv.ua.y};
     }
+    reaches[std::size_t(piece)] = reach;
+    ratios[std::size_t(piece)] = ratio;
   });
   planeReach_ = *std::max_element(reaches.begin(), reaches.end());
   const double ratio = *std::max_element(ratios.begin(), ratios.end());
@@ -437,10 +438,13 @@ void UvLookup::FillTriangles(const ParallelFor& parallel) {
   pairs_.resize(std::size_t(pieces));
   RunPieces(parallel, pieces, triangles_.size(),
             [&](int piece, std::size_t first, std::size_t last) {
-              std::vector<std::pair<std::uint32_t, int>>& out = pairs_[std::size_t(piece)];
+              // Filled apart and put back, its storage kept: the pieces' vectors share cache
+              // lines, which pushing to them in place would make the threads fight over.
+              std::vector<std::pair<std::uint32_t, int>> out = std::move(pairs_[std::size_t(piece)]);
               out.clear();
               for (int t = int(first); t < int(last); ++t)
                 ForEachCellOfTriangle(t, [&](std::size_t k) { out.push_back({std::uint32_t(k), t}); });
+              pairs_[std::size_t(piece)] = std::move(out);
             });
   FillCells(std::size_t(blocks) * kBlock, triangleCells_.start, triangleCells_.items,
             [&](const auto& place) {
