@@ -40,18 +40,39 @@ inline CameraView<double> MakeCamera(Vec3<double> position, Vec3<double> lookAt,
           orthographic};
 }
 
-// u = (2(i+½)/W − 1)·(W/H), v = 1 − 2(j+½)/H.
-template <class T> FM_CPU_GPU inline Ray<T> CameraRay(const CameraView<T>& cam, int i, int j) {
+// The camera's coordinates of pixel (i, j)'s centre: u = (2(i+½)/W − 1)·(W/H), v = 1 − 2(j+½)/H.
+template <class T> FM_CPU_GPU inline void PixelUv(const CameraView<T>& cam, int i, int j, T& u, T& v) {
   const T w = T(cam.width), h = T(cam.height);
-  const T u = (T(2) * (T(i) + T(0.5)) / w - T(1)) * (w / h);
-  const T v = T(1) - T(2) * (T(j) + T(0.5)) / h;
+  u = (T(2) * (T(i) + T(0.5)) / w - T(1)) * (w / h);
+  v = T(1) - T(2) * (T(j) + T(0.5)) / h;
+}
+
+// A perspective camera's direction through pixel (i, j)'s centre before it is normalised: forward
+// plus the pixel's offset in the image plane at distance 1.
+template <class T> FM_CPU_GPU inline Vec3<T> CameraDirection(const CameraView<T>& cam, int i, int j) {
+  T u, v;
+  PixelUv(cam, i, j, u, v);
+  return cam.forward + (u * cam.tanHalfFovY) * cam.right + (v * cam.tanHalfFovY) * cam.up;
+}
+
+// What one pixel to the right and one down add to CameraDirection on a perspective camera, or to
+// the ray's origin on an orthographic one: the same over the whole image (u grows by 2/H a
+// column, v falls by 2/H a row).
+template <class T> FM_CPU_GPU inline void PixelSteps(const CameraView<T>& cam, Vec3<T>& across,
+                                                     Vec3<T>& down) {
+  const T step = T(2) / T(cam.height) * (cam.orthographic ? cam.halfHeight : cam.tanHalfFovY);
+  across = step * cam.right;
+  down = -step * cam.up;
+}
+
+template <class T> FM_CPU_GPU inline Ray<T> CameraRay(const CameraView<T>& cam, int i, int j) {
   if (cam.orthographic) {
+    T u, v;
+    PixelUv(cam, i, j, u, v);
     return {cam.position + (u * cam.halfHeight) * cam.right + (v * cam.halfHeight) * cam.up,
             cam.forward};
   }
-  const Vec3<T> d =
-      cam.forward + (u * cam.tanHalfFovY) * cam.right + (v * cam.tanHalfFovY) * cam.up;
-  return {cam.position, glm::normalize(d)};
+  return {cam.position, glm::normalize(CameraDirection(cam, i, j))};
 }
 
 // CameraRay's inverse: the continuous pixel coordinates (i, j) whose ray passes through p, pixel

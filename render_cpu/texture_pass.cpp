@@ -213,14 +213,31 @@ struct Target {
   }
 };
 
-// Where the ray meets the plane through p with normal n, less p; 0 when it runs along the plane
-// or meets it behind its origin.
-Vec3<double> OnTangentPlane(const Ray<double>& ray, Vec3<double> p, Vec3<double> n) {
-  const double along = glm::dot(ray.direction, n);
+// Where the line from `origin` along `direction` (of length at least 1) meets the plane through p
+// with normal n, less p; 0 when it runs along the plane or meets it behind its origin.
+Vec3<double> OnTangentPlane(Vec3<double> origin, Vec3<double> direction, Vec3<double> p,
+                            Vec3<double> n) {
+  const double along = glm::dot(direction, n);
   if (!(std::fabs(along) > 1e-12)) return Vec3<double>(0.0);
-  const double t = glm::dot(p - ray.origin, n) / along;
+  const double t = glm::dot(p - origin, n) / along;
   if (!(t > 0.0) || !IsFinite(t)) return Vec3<double>(0.0);
-  return ray.origin + t * ray.direction - p;
+  return origin + t * direction - p;
+}
+
+// The pixel's footprint on the surface: where the rays of the pixels across and down from (i, j)
+// meet the tangent plane at p, less p. Those rays differ from the pixel's own by the camera's
+// PixelSteps, so they need not be normalised or worked out afresh.
+void Footprint(const CameraView<double>& camera, Vec3<double> across, Vec3<double> down, int i,
+               int j, Vec3<double> p, Vec3<double> n, Vec3<double>& dPdx, Vec3<double>& dPdy) {
+  if (camera.orthographic) {
+    const Vec3<double> origin = CameraRay(camera, i, j).origin;
+    dPdx = OnTangentPlane(origin + across, camera.forward, p, n);
+    dPdy = OnTangentPlane(origin + down, camera.forward, p, n);
+  } else {
+    const Vec3<double> direction = CameraDirection(camera, i, j);
+    dPdx = OnTangentPlane(camera.position, direction + across, p, n);
+    dPdy = OnTangentPlane(camera.position, direction + down, p, n);
+  }
 }
 
 // The surface point and unit normal the geometry left at a hit, and the pixel's ray; false where
@@ -370,6 +387,8 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
   for (std::size_t k = 0; k < targets.size(); ++k)
     if (inView[k]) targets[k].Build(queryLo[k], queryHi[k], parallel);
 
+  Vec3<double> across, down;
+  PixelSteps(camera, across, down);
   std::atomic<int> next{0};
   OnThreads(count, [&] {
     forEachChunk(next, [&](const TexturedHit& h) {
@@ -386,9 +405,8 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
       if (hit.found && source.kind == TextureSource::Kind::Checker) {
         color = CheckerColor(source, hit.uv);
       } else if (hit.found) {
-        // The footprint: where the neighbouring pixels' rays meet the tangent plane.
-        const Vec3<double> dPdx = OnTangentPlane(CameraRay(camera, i + 1, j), p, n);
-        const Vec3<double> dPdy = OnTangentPlane(CameraRay(camera, i, j + 1), p, n);
+        Vec3<double> dPdx, dPdy;
+        Footprint(camera, across, down, i, j, p, n, dPdx, dPdy);
         color = target.image->Sample(
             hit.uv.x, hit.uv.y, glm::dot(hit.dUdP, dPdx), glm::dot(hit.dVdP, dPdx),
             glm::dot(hit.dUdP, dPdy), glm::dot(hit.dVdP, dPdy), TextureWrap::Periodic,

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 namespace fm {
 namespace {
 
@@ -25,6 +27,33 @@ TEST(Camera, OrthographicRaysStartOnTheImagePlane) {
   EXPECT_NEAR(r.origin.y, -1.5, 1e-15);
   EXPECT_NEAR(r.origin.z, 5.0, 1e-15);
   EXPECT_EQ(r.direction, Vec3<double>(0, 0, -1));
+}
+
+// The neighbours' rays by PixelSteps: the same lines as CameraRay's one pixel across and down.
+TEST(Camera, PixelStepsReachTheNeighbouringPixelsRays) {
+  // Perspective, the camera of the first test: a step of 2/H · tan 45° = 1 along +x and −y.
+  const CameraView<double> cam = MakeCamera({0, 0, 4}, {0, 0, 0}, {0, 1, 0}, false, 90.0, 2.0, 4, 2);
+  Vec3<double> across, down;
+  PixelSteps(cam, across, down);
+  EXPECT_NEAR(glm::length(across - Vec3<double>(1, 0, 0)), 0.0, 1e-15);
+  EXPECT_NEAR(glm::length(down - Vec3<double>(0, -1, 0)), 0.0, 1e-15);
+  EXPECT_NEAR(glm::length(CameraDirection(cam, 3, 0) - Vec3<double>(1.5, 0.5, -1)), 0.0, 1e-15);
+  EXPECT_EQ(glm::normalize(CameraDirection(cam, 3, 0)), CameraRay(cam, 3, 0).direction);
+  const CameraView<double> tilted =
+      MakeCamera({1, 2, 6}, {0.2, 0, -0.5}, {0, 1, 0}, false, 45.0, 3.0, 97, 61);
+  PixelSteps(tilted, across, down);
+  for (const auto& [i, j] : {std::pair{0, 0}, std::pair{40, 17}, std::pair{95, 59}}) {
+    const Vec3<double> d = CameraDirection(tilted, i, j);
+    EXPECT_NEAR(glm::length(d + across - CameraDirection(tilted, i + 1, j)), 0.0, 1e-14);
+    EXPECT_NEAR(glm::length(d + down - CameraDirection(tilted, i, j + 1)), 0.0, 1e-14);
+  }
+  // Orthographic: the origins step, 2/H · half height = 1 on the 8 × 4 image 4 high.
+  const CameraView<double> flat = MakeCamera({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, true, 40.0, 4.0, 8, 4);
+  PixelSteps(flat, across, down);
+  const Vec3<double> origin = CameraRay(flat, 2, 1).origin;
+  EXPECT_NEAR(glm::length(origin + across - CameraRay(flat, 3, 1).origin), 0.0, 1e-15);
+  EXPECT_NEAR(glm::length(origin + down - CameraRay(flat, 2, 2).origin), 0.0, 1e-15);
+  EXPECT_NEAR(glm::length(across), 1.0, 1e-15);
 }
 
 TEST(Camera, RightHandedBasis) {
