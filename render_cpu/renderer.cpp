@@ -119,7 +119,7 @@ void RenderRect(const SceneView<T>& scene, const TraceSettings& trace, int width
       MaterialView<T> material;
       PixelResult<T> px = TracePixel(scene, trace, i, j, ray, material);
       const std::size_t idx = std::size_t(j) * std::size_t(width) + std::size_t(i);
-      bool shaded = px.object < 0;
+      bool shadeHere = px.object >= 0;
       if (sink.hits && px.object >= 0 && px.object < int(sink.textured->size()) &&
           (*sink.textured)[std::size_t(px.object)]) {
         const TexturedHit hit{std::uint32_t(idx), px.object, float(px.depth),
@@ -127,10 +127,10 @@ void RenderRect(const SceneView<T>& scene, const TraceSettings& trace, int width
         // The pass shades the pixel with its texture's colour: shading it here would be lost.
         if (Colourable(hit)) {
           sink.hits->push_back(hit);
-          shaded = true;
+          shadeHere = false;
         }
       }
-      if (!shaded) px.color = ShadePixel(scene, ray, px, material);
+      if (shadeHere) px.color = ShadePixel(scene, ray, px, material);
       float* rgba = &out.rgba[idx * 4];
       rgba[0] = float(px.color.x);
       rgba[1] = float(px.color.y);
