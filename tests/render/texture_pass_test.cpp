@@ -173,6 +173,16 @@ double SrgbDecode(int code) {
   return x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4);
 }
 
+// 8-bit pixels, `channels` a pixel, rows from the top, written as a PNG.
+void WritePng(const std::string& path, int w, int h, int channels,
+              const std::vector<unsigned char>& pixels) {
+  auto out = OIIO::ImageOutput::create(path);
+  ASSERT_TRUE(out);
+  ASSERT_TRUE(out->open(path, OIIO::ImageSpec(w, h, channels, OIIO::TypeDesc::UINT8)));
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
+  ASSERT_TRUE(out->close());
+}
+
 // A 64 × 64 image in four quadrants, written as 8-bit PNG.
 struct Quadrants {
   int codes[4][3] = {{200, 40, 30}, {30, 60, 220}, {250, 230, 20}, {20, 140, 60}};
@@ -190,11 +200,7 @@ struct Quadrants {
       for (int x = 0; x < w; ++x)
         for (int c = 0; c < 3; ++c)
           pixels.push_back((unsigned char)codes[Of((x + 0.5) / w, (y + 0.5) / h)][c]);
-    auto out = OIIO::ImageOutput::create(path);
-    ASSERT_TRUE(out);
-    ASSERT_TRUE(out->open(path, OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8)));
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
-    ASSERT_TRUE(out->close());
+    WritePng(path, w, h, 3, pixels);
   }
 };
 
@@ -255,46 +261,39 @@ Vec3<double> MeanInQuadrant(const SceneData& scene, const FrameBuffers& frame, i
   return count > 0 ? sum / double(count) : sum;
 }
 
+// The pass on the scene's geometry: the mean texture colour of quadrant q's pixels well inside
+// it, of which there must be more than 40.
+Vec3<double> PassMeanInQuadrant(const SceneData& scene, int q) {
+  FrameBuffers frame = Geometry(scene);
+  ApplyTextures(scene, frame, 2);
+  int count = 0;
+  const Vec3<double> mean = MeanInQuadrant(scene, frame, q, count);
+  EXPECT_GT(count, 40);
+  return mean;
+}
+
 TEST(TexturePass, ImageIsReadAgainWhenTheFileChanges) {
   test::TempDir dir;
   const std::string path = (dir / "quadrants.png").string();
   Quadrants first;
   first.Write(path);
   const SceneData scene = BallScene(64, 48, Image(path));
-  FrameBuffers frame = Geometry(scene);
-  ApplyTextures(scene, frame, 2);
-  int count = 0;
-  const Vec3<double> before = MeanInQuadrant(scene, frame, 0, count);
-  ASSERT_GT(count, 40);
+  const Vec3<double> before = PassMeanInQuadrant(scene, 0);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(before[c], first.Linear(0)[c], 1e-5);
 
   // The same name, other colours: the next pass reads the new file, not its cached copy.
   Quadrants second;
   for (int c = 0; c < 3; ++c) second.codes[0][c] = 255 - first.codes[0][c];
   second.Write(path);
-  frame = Geometry(scene);
-  ApplyTextures(scene, frame, 2);
-  const Vec3<double> after = MeanInQuadrant(scene, frame, 0, count);
+  const Vec3<double> after = PassMeanInQuadrant(scene, 0);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(after[c], second.Linear(0)[c], 1e-5);
 }
 
 TEST(TexturePass, GreyImageGivesGrey) {
   test::TempDir dir;
   const std::string path = (dir / "grey.png").string();
-  {
-    std::vector<unsigned char> pixels(32 * 32, 128);
-    auto out = OIIO::ImageOutput::create(path);
-    ASSERT_TRUE(out);
-    ASSERT_TRUE(out->open(path, OIIO::ImageSpec(32, 32, 1, OIIO::TypeDesc::UINT8)));
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
-    ASSERT_TRUE(out->close());
-  }
-  const SceneData scene = BallScene(64, 48, Image(path));
-  FrameBuffers frame = Geometry(scene);
-  ApplyTextures(scene, frame, 2);
-  int count = 0;
-  const Vec3<double> mean = MeanInQuadrant(scene, frame, 0, count);
-  ASSERT_GT(count, 40);
+  WritePng(path, 32, 32, 1, std::vector<unsigned char>(32 * 32, 128));
+  const Vec3<double> mean = PassMeanInQuadrant(BallScene(64, 48, Image(path)), 0);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean[c], SrgbDecode(128), 1e-5) << "channel " << c;
 }
 
