@@ -228,8 +228,6 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
   vertexGrid_.Fit(lo - Vec3<double>(radius_), hi + Vec3<double>(radius_), 2.0 * spacing);
   near_ = 0.2 * vertexGrid_.cell / kSplit;  // a tenth of the spacing unless the grid had to grow
   nearLimit_ = FloatLimit(near_ * near_);
-  finePerCell_ = kSplit / vertexGrid_.cell;
-  for (int a = 0; a < 3; ++a) fineDims_[a] = double(vertexGrid_.dims[a] * kSplit);
   // At looks in the fine cells meeting p ± (limit − near_), limit ≤ reach_; Cells is monotone in
   // its bounds, so those of every p in the query box lie in these (a cell more each side spares
   // the argument any rounding).
@@ -506,104 +504,21 @@ float UvLookup::FloatLimit(double squared) {
   return double(limit) < r ? std::bit_cast<float>(std::bit_cast<std::uint32_t>(limit) + 1) : limit;
 }
 
-int UvLookup::NearestTriangle(const CellRange& cells, const Probe& probe, double limit,
-                              Vec3<double>& barycentric) const {
-  const TriangleCells& tc = triangleCells_;
-  const int* items = tc.items.data();
-  auto forEach = [&](auto&& visit) {
-    ForEachFineCell(cells, [&](std::size_t k) {
-      for (const int* t = items + tc.start[k]; t != items + tc.start[k + 1]; ++t) visit(*t);
-    });
-  };
-  // Ties go to the lower index, so that the answer does not depend on the visiting order. The
-  // float distances of a cell's triangles first, a batch at a time without a branch on them,
-  // then the exact bound of those whose float distance does not show them beyond the least so
-  // far.
-  double best2 = limit * limit;
-  float beyond = FloatLimit(best2);
-  int nearest = -1;
-  ForEachFineCell(cells, [&](std::size_t k) {
-    constexpr int kBatch = 16;
-    float least[kBatch];
-    for (const int* t = items + tc.start[k], *end = items + tc.start[k + 1]; t < end;) {
-      const int count = int(std::min<std::ptrdiff_t>(end - t, kBatch));
-      for (int i = 0; i < count; ++i) least[i] = LeastDistance(probe, t[i]);
-      for (int i = 0; i < count; ++i) {
-        if (least[i] > beyond) continue;
-        const double b = BoundOf(probe, t[i]).squared;
-        if (b < best2 || (b == best2 && t[i] < nearest)) {
-          best2 = b;
-          beyond = FloatLimit(best2);
-          nearest = t[i];
-        }
-      }
-      t += count;
-    }
-  });
-  if (nearest < 0) return -1;
-  const Bound least = BoundOf(probe, nearest);
-  barycentric = least.l;
-  if (least.inside) return nearest;
-  // The least bound is not a distance: measure, then measure every triangle whose bound is
-  // below the distance found (rare: p projects into none of them, as beside a crease).
-  const Vec3<double> p = probe.p;
-  const std::vector<Vec3<double>>& positions = mesh_->positions;
-  auto exact = [&](int t, Vec3<double>& w) {
-    const int* v = triangleUvs_[std::size_t(t)].v;
-    const Vec3<double> a = positions[std::size_t(v[0])], b = positions[std::size_t(v[1])],
-                       c = positions[std::size_t(v[2])];
-    w = ClosestBarycentric(p, a, b, c);
-    const Vec3<double> d = p - (a + w.y * (b - a) + w.z * (c - a));
-    return glm::dot(d, d);
-  };
-  best2 = exact(nearest, barycentric);
-  const int first = nearest;
-  forEach([&](int t) {
-    if (t == first || BoundOf(probe, t).squared > best2) return;
-    Vec3<double> w;
-    const double d2 = exact(t, w);
-    if (d2 < best2 || (d2 == best2 && t < nearest)) {
-      best2 = d2;
-      nearest = t;
-      barycentric = w;
-    }
-  });
-  return best2 < limit * limit ? nearest : -1;
-}
-
-int UvLookup::NearestInOwnCell(const Probe& probe, Vec3<double>& barycentric) const {
-  // CellOf(p, kSplit) and its one fine cell, as ForEachFineCell would visit it.
-  const Vec3<double> p = probe.p;
-  unsigned at[3];
-  for (int a = 0; a < 3; ++a) {
-    const double x = (p[a] - vertexGrid_.origin[a]) * finePerCell_;
-    if (!(x >= 0.0 && x < fineDims_[a])) return -1;  // outside the grid, or NaN
-    at[a] = unsigned(int(x));
-  }
-  const int block = triangleCells_.blockOf[vertexGrid_.Index(
-      int(at[0] / kSplit), int(at[1] / kSplit), int(at[2] / kSplit))];
-  if (block < 0) return -1;
-  const std::size_t k =
-      std::size_t(block) * kBlock +
-      std::size_t(((at[2] % kSplit) * kSplit + at[1] % kSplit) * kSplit + at[0] % kSplit);
-  // NearestTriangle's search over one cell, a batch at a time: the float distances without a
-  // branch on them, then the exact bound of the least, which is nearly always the nearest; the
-  // others only when the next least float distance does not show them farther. Ties go to the
-  // lower index; the winner's bound is kept rather than computed again.
-  const int* items = triangleCells_.items.data();
-  double best2 = near_ * near_;
-  float beyond = nearLimit_;
-  int nearest = -1;
-  Bound least{};
+void UvLookup::SearchCell(std::size_t k, const Probe& probe, Search& search) const {
+  // A batch at a time: the float distances without a branch on them, then the exact bound of
+  // the least, which is nearly always the nearest; the others only when the next least float
+  // distance does not show them farther. Ties go to the lower index, so that the answer does not
+  // depend on the visiting order.
   auto consider = [&](int t) {
     const Bound b = BoundOf(probe, t);
-    if (b.squared < best2 || (b.squared == best2 && t < nearest)) {
-      best2 = b.squared;
-      beyond = FloatLimit(best2);
-      nearest = t;
-      least = b;
+    if (b.squared < search.best2 || (b.squared == search.best2 && t < search.nearest)) {
+      search.best2 = b.squared;
+      search.beyond = FloatLimit(search.best2);
+      search.nearest = t;
+      search.least = b;
     }
   };
+  const int* items = triangleCells_.items.data();
   for (const int *t = items + triangleCells_.start[k], *end = items + triangleCells_.start[k + 1];
        t < end;) {
     constexpr int kBatch = 16;
@@ -618,22 +533,71 @@ int UvLookup::NearestInOwnCell(const Probe& probe, Vec3<double>& barycentric) co
       first = d < least1 ? i : first;
       least1 = Min(least1, d);
     }
-    if (least1 <= beyond) {
+    if (least1 <= search.beyond) {
       consider(t[first]);
-      if (least2 <= beyond) {
+      if (least2 <= search.beyond) {
         for (int i = 0; i < count; ++i)
-          if (i != first && distance[i] <= beyond) consider(t[i]);
+          if (i != first && distance[i] <= search.beyond) consider(t[i]);
       }
     }
     t += count;
   }
+}
+
+int UvLookup::NearestTriangle(const CellRange& cells, const Probe& probe, double limit,
+                              Vec3<double>& barycentric) const {
+  Search search;
+  search.best2 = limit * limit;
+  search.beyond = FloatLimit(search.best2);
+  ForEachFineCell(cells, [&](std::size_t k) { SearchCell(k, probe, search); });
+  int nearest = search.nearest;
   if (nearest < 0) return -1;
-  if (least.inside) {
-    barycentric = least.l;
-    return nearest;
-  }
-  const int cx = int(at[0]), cy = int(at[1]), cz = int(at[2]);
-  return NearestTriangle(CellRange{{cx, cy, cz}, {cx, cy, cz}}, probe, near_, barycentric);
+  barycentric = search.least.l;
+  if (search.least.inside) return nearest;
+  // The least bound is not a distance: measure, then measure every triangle whose bound is
+  // below the distance found (rare: p projects into none of them, as beside a crease).
+  const Vec3<double> p = probe.p;
+  const std::vector<Vec3<double>>& positions = mesh_->positions;
+  auto exact = [&](int t, Vec3<double>& w) {
+    const int* v = triangleUvs_[std::size_t(t)].v;
+    const Vec3<double> a = positions[std::size_t(v[0])], b = positions[std::size_t(v[1])],
+                       c = positions[std::size_t(v[2])];
+    w = ClosestBarycentric(p, a, b, c);
+    const Vec3<double> d = p - (a + w.y * (b - a) + w.z * (c - a));
+    return glm::dot(d, d);
+  };
+  double best2 = exact(nearest, barycentric);
+  const int first = nearest;
+  const TriangleCells& tc = triangleCells_;
+  ForEachFineCell(cells, [&](std::size_t k) {
+    for (int item = tc.start[k]; item < tc.start[k + 1]; ++item) {
+      const int t = tc.items[std::size_t(item)];
+      if (t == first || BoundOf(probe, t).squared > best2) continue;
+      Vec3<double> w;
+      const double d2 = exact(t, w);
+      if (d2 < best2 || (d2 == best2 && t < nearest)) {
+        best2 = d2;
+        nearest = t;
+        barycentric = w;
+      }
+    }
+  });
+  return best2 < limit * limit ? nearest : -1;
+}
+
+int UvLookup::NearestInOwnCell(const Probe& probe, Vec3<double>& barycentric) const {
+  const CellRange cell = vertexGrid_.CellOf(probe.p, kSplit);
+  if (cell.Empty()) return -1;
+  const int x = cell.lo[0], y = cell.lo[1], z = cell.lo[2];
+  if (triangleCells_.blockOf[vertexGrid_.Index(x / kSplit, y / kSplit, z / kSplit)] < 0) return -1;
+  Search search;
+  search.best2 = near_ * near_;
+  search.beyond = nearLimit_;
+  SearchCell(FineCell(x, y, z), probe, search);
+  if (search.nearest < 0) return -1;
+  if (!search.least.inside) return NearestTriangle(cell, probe, near_, barycentric);
+  barycentric = search.least.l;
+  return search.nearest;
 }
 
 UvHit UvLookup::At(Vec3<double> p, Vec3<double> n) const {

@@ -189,6 +189,17 @@ class UvLookup {
   // BoundOf.
   float LeastDistance(const Probe& probe, int t) const;
   static float FloatLimit(double squared);
+  // The nearest triangle so far of a search, its bound, and the float distance beyond which a
+  // candidate cannot beat it.
+  struct Search {
+    double best2 = 0.0;
+    float beyond = 0.0f;  // FloatLimit(best2)
+    int nearest = -1;
+    Bound least{};
+  };
+  // Brings the search up to date with the triangles listed in fine cell k (an index in
+  // TriangleCells::start).
+  void SearchCell(std::size_t k, const Probe& probe, Search& search) const;
   // The nearest triangle facing n among those listed in the fine cells `cells`, strictly within
   // `limit`, or −1.
   int NearestTriangle(const CellRange& cells, const Probe& probe, double limit,
@@ -221,8 +232,7 @@ class UvLookup {
   // (a tenth of the spacing) in the fine cells, so that p's own fine cell lists every triangle
   // within near_ of p, which settles nearly every query.
   double near_ = 0.0;
-  double finePerCell_ = 1.0, fineDims_[3] = {0.0, 0.0, 0.0};  // of the fine cells: CellOf's
-  float nearLimit_ = 0.0f;                                    // FloatLimit(near_²)
+  float nearLimit_ = 0.0f;  // FloatLimit(near_²)
   Grid vertexGrid_;
   TriangleCells triangleCells_;
 };
