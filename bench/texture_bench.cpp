@@ -4,8 +4,10 @@
 // pairs, and their range), the texture pass (ApplyTextures) alone, the
 // textured pixel count, and a hash of the textured frame's RGBA and of the pass's UV (equal
 // hashes: the same bits). RenderFrame is timed as a video frame gets it, with no AOV.
-// Then, on one thread, the lookup's own share: UvLookup::Build over each textured object's whole
-// mesh, and UvLookup::At for every textured pixel.
+// Then, on one thread, the lookups' own share: UvLookup::BuildForPixels over the textured pixels'
+// bounds and UvLookup::AtPixel for every textured pixel (what the pass asks first, and how many
+// it settles), and UvLookup::Build over each textured object's whole mesh and UvLookup::At for
+// every textured pixel (what the pass asks about the rest).
 // Usage: texture_bench [--size WxH] [--threads N] [--repeat N] [--frame F] [CLIP]
 // CLIP defaults to clips/textured_mercury.yaml, the frame to the clip's first. Each configuration
 // is run once to warm up (the first also reads the image textures), then N times.
@@ -141,10 +143,12 @@ int main(int argc, char** argv) {
     std::size_t samples = 0;
     for (const fm::TexturedObject& t : textured.textured) samples += t.mesh.positions.size();
 
-    // The lookup's share, on one thread: building a UvLookup of each textured object's whole mesh,
-    // and asking it about every textured pixel's hit point.
+    // The lookups' share, on one thread: building a UvLookup of each textured object's whole mesh,
+    // or for its pixels, and asking it about every textured pixel's hit point.
     std::vector<std::pair<fm::Vec3<double>, fm::Vec3<double>>> queries;
     std::vector<int> queryObject;
+    std::vector<std::pair<int, int>> queryPixel;
+    int lo[2] = {geometry.width, geometry.height}, hi[2] = {-1, -1};
     for (int j = 0; j < geometry.height; ++j)
       for (int i = 0; i < geometry.width; ++i) {
         const std::size_t idx = std::size_t(j) * std::size_t(geometry.width) + std::size_t(i);
@@ -156,6 +160,11 @@ int main(int argc, char** argv) {
         queries.push_back({ray.origin + double(geometry.depth[idx]) * ray.direction,
                            glm::normalize(fm::Vec3<double>(n[0], n[1], n[2]))});
         queryObject.push_back(object);
+        queryPixel.push_back({i, j});
+        lo[0] = std::min(lo[0], i);
+        lo[1] = std::min(lo[1], j);
+        hi[0] = std::max(hi[0], i);
+        hi[1] = std::max(hi[1], j);
       }
     std::vector<fm::UvLookup> lookups(textured.textured.size());
     std::vector<int> lookupOf(isTextured.size(), -1);
@@ -173,6 +182,21 @@ int main(int argc, char** argv) {
                      .found;
     });
 
+    std::vector<fm::UvLookup> pixelLookups(textured.textured.size());
+    const double pixelBuildMs = MedianMs(opt.repeat, [&] {
+      for (std::size_t k = 0; k < pixelLookups.size(); ++k)
+        pixelLookups[k].BuildForPixels(textured.textured[k].mesh, sized.camera, lo[0], lo[1],
+                                       hi[0] + 1, hi[1] + 1);
+    });
+    std::size_t settled = 0;
+    const double pixelMs = MedianMs(opt.repeat, [&] {
+      settled = 0;
+      fm::UvHit hit;
+      for (std::size_t q = 0; q < queries.size(); ++q)
+        settled += pixelLookups[std::size_t(lookupOf[std::size_t(queryObject[q])])].AtPixel(
+            queryPixel[q].first, queryPixel[q].second, queries[q].first, queries[q].second, hit);
+    });
+
     const char* name = std::strrchr(opt.clip.c_str(), '/');
     name = name ? name + 1 : opt.clip.c_str();
     std::printf("clip %s, frame %d, %dx%d, threads %d, median of %d (advection to the frame: %.0f ms)\n",
@@ -187,6 +211,9 @@ int main(int argc, char** argv) {
                 100.0 * *std::max_element(addedRuns.begin(), addedRuns.end()));
     std::printf("  (removed, with depth+normal+id  %9.2f ms)\n", buffersMs);
     std::printf("  ApplyTextures alone             %9.2f ms\n", std::max(passMs - copyMs, 0.0));
+    std::printf("  one thread: BuildForPixels      %9.2f ms\n", pixelBuildMs);
+    std::printf("  one thread: AtPixel             %9.2f ms = %.0f ns a pixel (%zu settled)\n",
+                pixelMs, 1e6 * pixelMs / double(std::max<std::size_t>(queries.size(), 1)), settled);
     std::printf("  one thread: UvLookup::Build     %9.2f ms (whole meshes)\n", buildMs);
     std::printf("  one thread: UvLookup::At        %9.2f ms = %.0f ns a pixel (%zu found)\n",
                 lookupMs, 1e6 * lookupMs / double(std::max<std::size_t>(queries.size(), 1)), found);

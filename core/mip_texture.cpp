@@ -42,20 +42,25 @@ Vec3<double> MipTexture::Texel(int level, int x, int y) const {
 
 namespace {
 
-// The two texels a coordinate falls between along an axis of `size` texels, and the weight of
-// the second: x = coordinate · size − ½ between texel centres.
+// The coordinate brought into [0, 1] the wrap's way, so that texel indices stay small whatever
+// it is.
+double Wrapped(double coordinate, TextureWrap wrap) {
+  return wrap == TextureWrap::Periodic ? coordinate - std::floor(coordinate)
+                                       : Clamp(coordinate, 0.0, 1.0);
+}
+
+// The two texels a wrapped coordinate c falls between along an axis of `size` texels, and the
+// weight of the second: x = c · size − ½ between texel centres.
 struct Span {
   int first, second;
   double weight;
 };
 
-Span SpanOf(double coordinate, int size, TextureWrap wrap) {
-  // Brought into [0, 1] first, so that the texel indices stay small whatever the coordinate.
-  const double c = wrap == TextureWrap::Periodic ? coordinate - std::floor(coordinate)
-                                                 : Clamp(coordinate, 0.0, 1.0);
-  const double x = c * size - 0.5;
-  const double lower = std::floor(x);
-  int first = int(lower), second = first + 1;  // first ≥ −1, second ≤ size
+inline Span SpanOf(double c, int size, TextureWrap wrap) {
+  const double x = c * size - 0.5;  // in [−½, size − ½]: ⌊x⌋ is x truncated, less 1 below 0
+  const int truncated = int(x);
+  const int lower = double(truncated) > x ? truncated - 1 : truncated;
+  int first = lower, second = first + 1;  // first ≥ −1, second ≤ size
   if (wrap == TextureWrap::Periodic) {
     if (first < 0) first += size;
     if (second >= size) second -= size;
@@ -63,38 +68,40 @@ Span SpanOf(double coordinate, int size, TextureWrap wrap) {
     first = std::max(first, 0);
     second = std::min(second, size - 1);
   }
-  return {first, second, x - lower};
+  return {first, second, x - double(lower)};
 }
 
 }  // namespace
 
-Vec3<double> MipTexture::Bilinear(const Level& level, double s, double t, TextureWrap sWrap,
-                                  TextureWrap tWrap) const {
+inline Vec3<double> MipTexture::Bilinear(const Level& level, double s, double t, TextureWrap sWrap,
+                                         TextureWrap tWrap) const {
   const Span x = SpanOf(s, level.width, sWrap), y = SpanOf(t, level.height, tWrap);
-  auto at = [&](int tx, int ty) {
-    const float* v = &level.rgb[(std::size_t(ty) * std::size_t(level.width) + tx) * 3];
+  const float* rows[2] = {&level.rgb[std::size_t(y.first) * std::size_t(level.width) * 3],
+                          &level.rgb[std::size_t(y.second) * std::size_t(level.width) * 3]};
+  auto at = [&](int tx, int row) {
+    const float* v = rows[row] + std::size_t(tx) * 3;
     return Vec3<double>(v[0], v[1], v[2]);
   };
-  const Vec3<double> top = at(x.first, y.first) + x.weight * (at(x.second, y.first) -
-                                                              at(x.first, y.first));
-  const Vec3<double> bottom = at(x.first, y.second) + x.weight * (at(x.second, y.second) -
-                                                                  at(x.first, y.second));
+  const Vec3<double> top = at(x.first, 0) + x.weight * (at(x.second, 0) - at(x.first, 0));
+  const Vec3<double> bottom = at(x.first, 1) + x.weight * (at(x.second, 1) - at(x.first, 1));
   return top + y.weight * (bottom - top);
 }
 
 Vec3<double> MipTexture::Sample(double s, double t, double dsdx, double dtdx, double dsdy,
                                 double dtdy, TextureWrap sWrap, TextureWrap tWrap) const {
   if (levels_.empty() || !IsFinite(s) || !IsFinite(t)) return Vec3<double>(0.0);
+  // Bilinear reads s and t wrapped into [0, 1], the same on every level.
+  const double sw = Wrapped(s, sWrap), tw = Wrapped(t, tWrap);
   const double rho = Max(Max(std::fabs(dsdx), std::fabs(dsdy)) * levels_[0].width,
                          Max(std::fabs(dtdx), std::fabs(dtdy)) * levels_[0].height);
-  if (!(rho > 1.0) || !IsFinite(rho)) return Bilinear(levels_[0], s, t, sWrap, tWrap);
+  if (!(rho > 1.0) || !IsFinite(rho)) return Bilinear(levels_[0], sw, tw, sWrap, tWrap);
   const double lambda = std::log2(rho);
   const double lower = std::floor(lambda);
   const int last = int(levels_.size()) - 1;
-  if (lower >= double(last)) return Bilinear(levels_[std::size_t(last)], s, t, sWrap, tWrap);
+  if (lower >= double(last)) return Bilinear(levels_[std::size_t(last)], sw, tw, sWrap, tWrap);
   const int level = int(lower);
-  const Vec3<double> fine = Bilinear(levels_[std::size_t(level)], s, t, sWrap, tWrap);
-  const Vec3<double> coarse = Bilinear(levels_[std::size_t(level) + 1], s, t, sWrap, tWrap);
+  const Vec3<double> fine = Bilinear(levels_[std::size_t(level)], sw, tw, sWrap, tWrap);
+  const Vec3<double> coarse = Bilinear(levels_[std::size_t(level) + 1], sw, tw, sWrap, tWrap);
   return fine + (lambda - lower) * (coarse - fine);
 }
 

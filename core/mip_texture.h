@@ -41,6 +41,7 @@ class MipTexture {
     int width = 0, height = 0;
     std::vector<float> rgb;  // 3 per texel, row by row
   };
+  // Bilinear at (s, t), both already wrapped into [0, 1].
   Vec3<double> Bilinear(const Level& level, double s, double t, TextureWrap sWrap,
                         TextureWrap tWrap) const;
 

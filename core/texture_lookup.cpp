@@ -201,25 +201,9 @@ void UvLookup::Build(const TextureMesh& mesh) {
 void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double> queryHi,
                      const ParallelFor& parallel) {
   mesh_ = &mesh;
-  const int n = int(mesh.positions.size());
-  usable_.assign(mesh.positions.size(), 0);
-  Vec3<double> lo(Infinity<double>()), hi(-Infinity<double>());
-  int usableCount = 0;
-  for (int v = 0; v < n; ++v) {
-    if (!Finite(mesh.positions[v]) || v >= int(mesh.uvs.size()) || v >= int(mesh.charts.size()))
-      continue;
-    usable_[v] = 1;
-    ++usableCount;
-    lo = glm::min(lo, mesh.positions[v]);
-    hi = glm::max(hi, mesh.positions[v]);
-  }
-  triangles_.clear();
-  planes_.clear();
-  triangleUvs_.clear();
-  ranges_.clear();
-  vertexNormals_.assign(mesh.positions.size(), Vec3<double>(0.0));
-  triangleCells_.items.clear();
-  vertexGrid_.items.clear();
+  Vec3<double> lo, hi;
+  const int usableCount = MarkUsable(lo, hi);
+  pixelTriangle_.clear();
   if (usableCount == 0) return;
 
   const double spacing = SpacingOf(mesh, usable_, lo, hi, usableCount);
@@ -251,17 +235,11 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
 
   // Intact triangles and the area-weighted vertex normals they give, in the mesh's order; then
   // what the queries read of the triangles they may find, in pieces that may run at once.
-  keptTriangles_.clear();
   for (int index = 0; index < int(mesh.triangles.size()); ++index) {
+    Vec3<double> cross;  // twice the area, outward
+    if (!Intact(index, cross)) continue;
     const auto& t = mesh.triangles[std::size_t(index)];
-    bool valid = true;
-    for (int k = 0; k < 3; ++k) valid = valid && t[k] >= 0 && t[k] < n && usable_[t[k]];
-    if (!valid || mesh.charts[t[1]] != mesh.charts[t[0]] || mesh.charts[t[2]] != mesh.charts[t[0]])
-      continue;
     const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
-    const Vec3<double> cross = glm::cross(b - a, c - a);  // twice the area, outward
-    const double n2 = glm::dot(cross, cross);
-    if (!(n2 > 0.0) || !IsFinite(n2)) continue;
     for (int k = 0; k < 3; ++k) vertexNormals_[t[k]] += cross;
     // Its fine cells, those of its box grown by near_ that queries in the box visit; a triangle
     // in none of them is never a candidate, and the lists of the others are the same without it.
@@ -276,9 +254,60 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
     ranges_.push_back(r);
     keptTriangles_.push_back(index);
   }
+  FillRecords(parallel, /*withPlanes=*/true);
+  for (Vec3<double>& m : vertexNormals_) {
+    const double length = glm::length(m);
+    m = length > 0.0 && IsFinite(length) ? m / length : Vec3<double>(0.0);
+  }
+  FillVertices();
+  FillTriangles(parallel);
+}
+
+int UvLookup::MarkUsable(Vec3<double>& lo, Vec3<double>& hi) {
+  const TextureMesh& mesh = *mesh_;
+  const int n = int(mesh.positions.size());
+  usable_.assign(mesh.positions.size(), 0);
+  lo = Vec3<double>(Infinity<double>());
+  hi = Vec3<double>(-Infinity<double>());
+  int usableCount = 0;
+  for (int v = 0; v < n; ++v) {
+    if (!Finite(mesh.positions[v]) || v >= int(mesh.uvs.size()) || v >= int(mesh.charts.size()))
+      continue;
+    usable_[v] = 1;
+    ++usableCount;
+    lo = glm::min(lo, mesh.positions[v]);
+    hi = glm::max(hi, mesh.positions[v]);
+  }
+  triangles_.clear();
+  planes_.clear();
+  triangleUvs_.clear();
+  ranges_.clear();
+  keptTriangles_.clear();
+  vertexNormals_.assign(mesh.positions.size(), Vec3<double>(0.0));
+  triangleCells_.items.clear();
+  vertexGrid_.items.clear();
+  return usableCount;
+}
+
+bool UvLookup::Intact(int index, Vec3<double>& cross) const {
+  const TextureMesh& mesh = *mesh_;
+  const int n = int(mesh.positions.size());
+  const auto& t = mesh.triangles[std::size_t(index)];
+  bool valid = true;
+  for (int k = 0; k < 3; ++k) valid = valid && t[k] >= 0 && t[k] < n && usable_[t[k]];
+  if (!valid || mesh.charts[t[1]] != mesh.charts[t[0]] || mesh.charts[t[2]] != mesh.charts[t[0]])
+    return false;
+  const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+  cross = glm::cross(b - a, c - a);
+  const double n2 = glm::dot(cross, cross);
+  return n2 > 0.0 && IsFinite(n2);
+}
+
+void UvLookup::FillRecords(const ParallelFor& parallel, bool withPlanes) {
+  const TextureMesh& mesh = *mesh_;
   const std::size_t kept = keptTriangles_.size();
   triangles_.resize(kept);
-  planes_.resize(kept);
+  planes_.resize(withPlanes ? kept : 0);
   triangleUvs_.resize(kept);
   const int pieces = PieceCount(parallel, kept);
   // Per piece, the most of planeReach_ and of the heights' ratio, the most 1 − l_y − l_z can
@@ -298,6 +327,15 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
       tri.normal = cross / std::sqrt(n2);
       tri.g1 = glm::cross(c - a, cross) / n2;
       tri.g2 = glm::cross(cross, b - a) / n2;
+      TriangleUv& uv = triangleUvs_[i];
+      for (int k = 0; k < 3; ++k) uv.v[k] = t[k];
+      uv.chart = mesh.charts[std::size_t(t[0])];
+      uv.period = Period(uv.chart);
+      uv.ua = mesh.uvs[std::size_t(t[0])];
+      const Vec2<double> ub = mesh.uvs[std::size_t(t[1])], uc = mesh.uvs[std::size_t(t[2])];
+      uv.db = {Unwrap(ub.x, uv.ua.x, uv.period) - uv.ua.x, ub.y - uv.ua.y};
+      uv.dc = {Unwrap(uc.x, uv.ua.x, uv.period) - uv.ua.x, uc.y - uv.ua.y};
+      if (!withPlanes) continue;  // AtPixel reads neither the heights nor the planes
       tri.heights[0] = 1.0 / glm::length(tri.g1 + tri.g2);
       tri.heights[1] = 1.0 / glm::length(tri.g1);
       tri.heights[2] = 1.0 / glm::length(tri.g2);
@@ -319,14 +357,6 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
                              std::fabs(fromOrigin.z) +
                              Max(tri.heights[0], Max(tri.heights[1], tri.heights[2])));
       ratio = Max(ratio, tri.heights[0] / tri.heights[1] + tri.heights[0] / tri.heights[2]);
-      TriangleUv& uv = triangleUvs_[i];
-      for (int k = 0; k < 3; ++k) uv.v[k] = t[k];
-      uv.chart = mesh.charts[std::size_t(t[0])];
-      uv.period = Period(uv.chart);
-      uv.ua = mesh.uvs[std::size_t(t[0])];
-      const Vec2<double> ub = mesh.uvs[std::size_t(t[1])], uc = mesh.uvs[std::size_t(t[2])];
-      uv.db = {Unwrap(ub.x, uv.ua.x, uv.period) - uv.ua.x, ub.y - uv.ua.y};
-      uv.dc = {Unwrap(uc.x, uv.ua.x, uv.period) - uv.ua.x, uc.y - uv.ua.y};
     }
     reaches[std::size_t(piece)] = reach;
     ratios[std::size_t(piece)] = ratio;
@@ -336,12 +366,6 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
   // Float rounding of the planes, x' and their arithmetic, some 6 units in the last place of the
   // magnitudes (doubled); and the exact bound's own, through the cancellation in l_x.
   slack_ = 16.0 * 0x1p-24 + 0x1p-48 * (2.0 + ratio);
-  for (Vec3<double>& m : vertexNormals_) {
-    const double length = glm::length(m);
-    m = length > 0.0 && IsFinite(length) ? m / length : Vec3<double>(0.0);
-  }
-  FillVertices();
-  FillTriangles(parallel);
 }
 
 void UvLookup::FillVertices() {
@@ -449,6 +473,221 @@ void UvLookup::FillTriangles(const ParallelFor& parallel) {
               for (int piece = 0; piece < pieces; ++piece)
                 for (const auto& [k, t] : pairs_[std::size_t(piece)]) place(std::size_t(k), t);
             });
+}
+
+void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>& camera, int x0,
+                              int y0, int x1, int y1, const ParallelFor& parallel) {
+  mesh_ = &mesh;
+  camera_ = camera;
+  rays_ = PixelRays(camera, x0, y0, std::max(x0, x1), std::max(y0, y1));
+  rect_[0] = x0;
+  rect_[1] = y0;
+  rect_[2] = std::max(x0, x1);
+  rect_[3] = std::max(y0, y1);
+  pixelTriangle_.clear();
+  pixelDepth_.clear();
+  pixelTriangles_.clear();
+  Vec3<double> lo, hi;
+  const int usableCount = MarkUsable(lo, hi);
+  const std::size_t pixels = std::size_t(rect_[2] - x0) * std::size_t(rect_[3] - y0);
+  pixelTriangle_.assign(pixels, -1);
+  pixelDepth_.assign(pixels, Infinity<double>());
+  if (usableCount == 0 || pixels == 0) return;
+  const double spacing = SpacingOf(mesh, usable_, lo, hi, usableCount);
+  reach_ = 1.5 * spacing;
+  pixelNear_ = 0.1 * spacing;
+
+  // Where the usable vertices project; a triangle with a corner behind a perspective camera is
+  // left out (its projection has no finite hull).
+  projected_.assign(mesh.positions.size(), Vec2<double>(Infinity<double>()));
+  RunPieces(parallel, PieceCount(parallel, mesh.positions.size()), mesh.positions.size(),
+            [&](int, std::size_t first, std::size_t last) {
+              for (std::size_t v = first; v < last; ++v) {
+                double i, j;
+                if (usable_[v] && ProjectToPixel(camera, mesh.positions[v], i, j))
+                  projected_[v] = {i, j};
+              }
+            });
+  // Intact triangles facing the camera whose projection's pixel bounds meet the rectangle, in
+  // pieces that may run at once, then in the mesh's order.
+  const int pieces = PieceCount(parallel, mesh.triangles.size());
+  pixelPieces_.resize(std::size_t(pieces));
+  RunPieces(parallel, pieces, mesh.triangles.size(),
+            [&](int piece, std::size_t first, std::size_t last) {
+              // Filled apart and put back, its storage kept (as FillTriangles' pairs).
+              std::vector<PixelTriangle> out = std::move(pixelPieces_[std::size_t(piece)]);
+              out.clear();
+              for (int index = int(first); index < int(last); ++index) {
+                PixelTriangle kept;
+                if (FacingPixels(index, kept)) out.push_back(kept);
+              }
+              pixelPieces_[std::size_t(piece)] = std::move(out);
+            });
+  for (const std::vector<PixelTriangle>& piece : pixelPieces_)
+    for (const PixelTriangle& kept : piece) {
+      pixelTriangles_.push_back(kept);
+      keptTriangles_.push_back(kept.index);
+    }
+  FillRecords(parallel, /*withPlanes=*/false);
+  Rasterise(parallel);
+}
+
+bool UvLookup::FacingPixels(int index, PixelTriangle& kept) const {
+  const TextureMesh& mesh = *mesh_;
+  Vec3<double> cross;
+  if (!Intact(index, cross)) return false;
+  const auto& t = mesh.triangles[std::size_t(index)];
+  const Vec3<double> toward =
+      camera_.orthographic ? -camera_.forward : camera_.position - mesh.positions[t[0]];
+  if (!(glm::dot(cross, toward) > 0.0)) return false;
+  const Vec2<double> pa = projected_[t[0]], pb = projected_[t[1]], pc = projected_[t[2]];
+  if (!(IsFinite(pa.x) && IsFinite(pb.x) && IsFinite(pc.x))) return false;
+  const double lo[2] = {std::ceil(Min(pa.x, Min(pb.x, pc.x))),
+                        std::ceil(Min(pa.y, Min(pb.y, pc.y)))};
+  const double hi[2] = {std::floor(Max(pa.x, Max(pb.x, pc.x))),
+                        std::floor(Max(pa.y, Max(pb.y, pc.y)))};
+  for (int a = 0; a < 2; ++a) {
+    const double l = Max(lo[a], double(rect_[a])), h = Min(hi[a], double(rect_[a + 2] - 1));
+    if (!(l <= h)) return false;
+    kept.bounds.lo[a] = int(l);
+    kept.bounds.hi[a] = int(h);
+  }
+  kept.bounds.lo[2] = kept.bounds.hi[2] = 0;
+  // Its edge functions over pixel centres, each ≥ 0 on the inner side (an edge two triangles
+  // share counts for both).
+  const double area = (pb.x - pa.x) * (pc.y - pa.y) - (pb.y - pa.y) * (pc.x - pa.x);
+  if (!(area != 0.0) || !IsFinite(area)) return false;
+  const double sign = area > 0.0 ? 1.0 : -1.0;
+  const Vec2<double> corners[3] = {pa, pb, pc};
+  PixelEdges& edges = kept.edges;
+  for (int e = 0; e < 3; ++e) {
+    const Vec2<double> from = corners[e], to = corners[(e + 1) % 3];
+    edges.di[e] = -sign * (to.y - from.y);
+    edges.dj[e] = sign * (to.x - from.x);
+    edges.at[e] = -(edges.di[e] * from.x + edges.dj[e] * from.y);
+    edges.inverse[e] = 1.0 / edges.di[e];
+  }
+  kept.index = index;
+  return true;
+}
+
+// Row bands of the rectangle, each on its own: every kept triangle over the band's pixels within
+// its bounds whose centres its edge functions put inside, at the parameter where the pixel's ray
+// meets its plane. A pixel keeps the least parameter, the lower index of equals: the same in any
+// order and however the rows are banded.
+void UvLookup::Rasterise(const ParallelFor& parallel) {
+  const int x0 = rect_[0], y0 = rect_[1], width = rect_[2] - rect_[0];
+  const std::size_t rows = std::size_t(rect_[3] - y0);
+  // The triangles of each band, in index order (a band reads only its own).
+  const int bands = PieceCount(parallel, rows);
+  std::vector<int> bandOfRow(rows);
+  for (int b = 0; b < bands; ++b)
+    for (std::size_t y = rows * std::size_t(b) / std::size_t(bands);
+         y < rows * std::size_t(b + 1) / std::size_t(bands); ++y)
+      bandOfRow[y] = b;
+  FillCells(std::size_t(bands), bandStart_, bandTriangles_, [&](const auto& place) {
+    for (int t = 0; t < int(triangles_.size()); ++t) {
+      const CellRange& r = pixelTriangles_[std::size_t(t)].bounds;
+      for (int b = bandOfRow[std::size_t(r.lo[1] - y0)]; b <= bandOfRow[std::size_t(r.hi[1] - y0)];
+           ++b)
+        place(std::size_t(b), t);
+    }
+  });
+  RunPieces(parallel, bands, rows, [&](int band, std::size_t first, std::size_t last) {
+    const int top = y0 + int(first), bottom = y0 + int(last) - 1;
+    for (int item = bandStart_[std::size_t(band)]; item < bandStart_[std::size_t(band) + 1];
+         ++item) {
+      const int t = bandTriangles_[std::size_t(item)];
+      const CellRange& r = pixelTriangles_[std::size_t(t)].bounds;
+      const int j0 = std::max(r.lo[1], top), j1 = std::min(r.hi[1], bottom);
+      const Triangle& tri = triangles_[std::size_t(t)];
+      const PixelEdges& e = pixelTriangles_[std::size_t(t)].edges;
+      const double toPlane = glm::dot(tri.a - camera_.position, tri.normal);
+      for (int j = j0; j <= j1; ++j) {
+        // The row's span within a pixel of where the edges cross it (the test below decides).
+        double first = r.lo[0], last = r.hi[0];
+        for (int k = 0; k < 3; ++k) {
+          const double cross = -(e.dj[k] * j + e.at[k]) * e.inverse[k];
+          if (e.di[k] > 0.0) first = Max(first, std::ceil(cross) - 1.0);
+          if (e.di[k] < 0.0) last = Min(last, std::floor(cross) + 1.0);
+        }
+        if (!(first <= last)) continue;  // then both lie within the bounds
+        for (int i = int(first); i <= int(last); ++i) {
+          // Evaluated as di·i + dj·j + at, whatever the order of the pixels.
+          const bool inside = (e.di[0] * i + e.dj[0] * j + e.at[0] >= 0.0) &
+                              (e.di[1] * i + e.dj[1] * j + e.at[1] >= 0.0) &
+                              (e.di[2] * i + e.dj[2] * j + e.at[2] >= 0.0);
+          if (!inside) continue;
+          Vec3<double> origin, direction;
+          rays_.Unnormalised(i, j, origin, direction);
+          // Where the ray meets the plane (a perspective camera's origin is its position).
+          const double s =
+              (camera_.orthographic ? glm::dot(tri.a - origin, tri.normal) : toPlane) /
+              glm::dot(direction, tri.normal);
+          if (!(s > 0.0) || !IsFinite(s)) continue;
+          const std::size_t k = std::size_t(j - y0) * std::size_t(width) + std::size_t(i - x0);
+          if (s < pixelDepth_[k] || (s == pixelDepth_[k] && pixelTriangle_[k] > t)) {
+            pixelDepth_[k] = s;
+            pixelTriangle_[k] = t;
+          }
+        }
+      }
+    }
+  });
+}
+
+bool UvLookup::AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit) const {
+  const int width = rect_[2] - rect_[0];
+  auto at = [&](int x, int y) {
+    return std::size_t(y - rect_[1]) * std::size_t(width) + std::size_t(x - rect_[0]);
+  };
+  if (pixelTriangle_.empty() || i < rect_[0] || i >= rect_[2] || j < rect_[1] || j >= rect_[3])
+    return false;
+  auto facing = [&](int t) {
+    return glm::dot(triangles_[std::size_t(t)].normal, n) > kTriangleAgreement;
+  };
+  const int own = pixelTriangle_[at(i, j)];
+  if (own >= 0 && facing(own)) {
+    const Triangle& tri = triangles_[std::size_t(own)];
+    Vec3<double> origin, direction;
+    rays_.Unnormalised(i, j, origin, direction);
+    const Vec3<double> q = origin + pixelDepth_[at(i, j)] * direction;
+    const Vec3<double> ap = q - tri.a, d = q - p;
+    if (glm::dot(d, d) < pixelNear_ * pixelNear_) {
+      const double ly = glm::dot(ap, tri.g1), lz = glm::dot(ap, tri.g2);
+      hit = FromTriangle(own, {1.0 - ly - lz, ly, lz});
+      return true;
+    }
+  }
+  // The triangles of the pixels about it: the nearest point of each that faces n.
+  constexpr int kAround = 2;
+  int seen[(2 * kAround + 1) * (2 * kAround + 1)];
+  int seenCount = 0;
+  double best2 = reach_ * reach_;
+  int nearest = -1;
+  Vec3<double> barycentric(0.0);
+  const std::vector<Vec3<double>>& positions = mesh_->positions;
+  for (int y = std::max(j - kAround, rect_[1]); y <= std::min(j + kAround, rect_[3] - 1); ++y)
+    for (int x = std::max(i - kAround, rect_[0]); x <= std::min(i + kAround, rect_[2] - 1); ++x) {
+      const int t = pixelTriangle_[at(x, y)];
+      if (t < 0 || std::find(seen, seen + seenCount, t) != seen + seenCount) continue;
+      seen[seenCount++] = t;
+      if (!facing(t)) continue;
+      const int* v = triangleUvs_[std::size_t(t)].v;
+      const Vec3<double> a = positions[std::size_t(v[0])], b = positions[std::size_t(v[1])],
+                         c = positions[std::size_t(v[2])];
+      const Vec3<double> w = ClosestBarycentric(p, a, b, c);
+      const Vec3<double> d = p - (a + w.y * (b - a) + w.z * (c - a));
+      const double d2 = glm::dot(d, d);
+      if (d2 < best2 || (d2 == best2 && t < nearest)) {
+        best2 = d2;
+        nearest = t;
+        barycentric = w;
+      }
+    }
+  if (nearest < 0) return false;
+  hit = FromTriangle(nearest, barycentric);
+  return true;
 }
 
 double UvLookup::Period(int chart) const {

@@ -1,9 +1,10 @@
 #pragma once
 // The texture coordinate of a surface point from a textured object's advected samples (MATH.md
-// §7, the project's reconstruction): interpolated on the nearest intact triangle of the sample
-// mesh facing the same way, else blended from nearby samples with compactly supported weights
-// under chart, normal and seam guards. Host code; built once per frame and object, then queried
-// per pixel from any number of threads without allocating.
+// §7, the project's reconstruction): for a frame's pixels, interpolated where the pixel's ray
+// meets the sample mesh (rasterised from the camera); for any point, interpolated on the nearest
+// intact triangle facing the same way, else blended from nearby samples with compactly supported
+// weights under chart, normal and seam guards. Host code; built once per frame and object, then
+// queried per pixel from any number of threads without allocating.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -11,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "camera.h"
+#include "pixel_rays.h"
 #include "texture.h"
 
 namespace fm {
@@ -71,6 +74,21 @@ class UvLookup {
   // of n (those without an intact triangle count as facing), u unwrapped next to the nearest
   // one's; else the nearest sample's. Found unless the mesh has no finite vertex.
   UvHit At(Vec3<double> p, Vec3<double> n) const;
+
+  // For the pixels of one camera instead: indexes the intact triangles of `mesh` that face the
+  // camera by the pixels of [x0, x1) × [y0, y1) whose centres' rays meet them, each pixel keeping
+  // the first one along its ray (the lower index of equals). At is not to be used after this.
+  void BuildForPixels(const TextureMesh& mesh, const CameraView<double>& camera, int x0, int y0,
+                      int x1, int y1, const ParallelFor& parallel = nullptr);
+  void BuildForPixels(TextureMesh&&, const CameraView<double>&, int, int, int, int,
+                      const ParallelFor& = nullptr) = delete;
+  // The coordinates where pixel (i, j)'s ray meets the surface at p with unit outward normal n:
+  // interpolated where the ray meets the pixel's triangle, when that faces within 60° of n and
+  // the meeting is within a tenth of the spacing of p; else on the nearest point of the triangles
+  // of the pixels up to 2 away (across and down) that face within 60° of n, when one is within
+  // 1.5·spacing. False, `hit` untouched, where neither gives coordinates: then a lookup built by
+  // Build answers the query.
+  bool AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit) const;
 
  private:
   // What the exact bound reads of a triangle; what only the answer reads is in TriangleUv.
@@ -161,8 +179,17 @@ class UvLookup {
   }
   template <class Visit>
   void ForEachCellOfTriangle(int t, const Visit& visit) const;
+  // Marks the usable vertices and the box about them; their number.
+  int MarkUsable(Vec3<double>& lo, Vec3<double>& hi);
+  // Whether mesh triangle `index` is intact (usable corners of one chart, not degenerate), and
+  // then (b − a) × (c − a).
+  bool Intact(int index, Vec3<double>& cross) const;
+  // The records of the triangles in keptTriangles_ (Triangle and TriangleUv; when `withPlanes`,
+  // the heights, TrianglePlanes and the slack), in pieces that may run at once.
+  void FillRecords(const ParallelFor& parallel, bool withPlanes);
   void FillVertices();
   void FillTriangles(const ParallelFor& parallel);
+  void Rasterise(const ParallelFor& parallel);
   double Period(int chart) const;
   bool NormalAgrees(int vertex, Vec3<double> n) const;
   // A query point and normal, and what the float test takes of them, each in four lanes (one
@@ -235,6 +262,35 @@ class UvLookup {
   float nearLimit_ = 0.0f;  // FloatLimit(near_²)
   Grid vertexGrid_;
   TriangleCells triangleCells_;
+
+  // BuildForPixels: per pixel of the rectangle (row by row from (x0, y0)), the triangle its ray
+  // meets first, or −1, and the ray's parameter there along CameraDirection (perspective) or
+  // CameraView::forward (orthographic) from the pixel's origin; per kept triangle, its pixels'
+  // bounds (inclusive).
+  CameraView<double> camera_{};
+  PixelRays rays_;
+  int rect_[4] = {0, 0, 0, 0};  // x0, y0, x1, y1
+  double pixelNear_ = 0.0;      // a tenth of the spacing
+  std::vector<int> pixelTriangle_;
+  std::vector<double> pixelDepth_;
+  // Per kept triangle, its edge functions di·i + dj·j + at at pixel centres (ProjectToPixel's
+  // coordinates), all three ≥ 0 inside (inverse: 1 / di), and its pixels' bounds (inclusive,
+  // lo/hi [0] columns, [1] rows).
+  struct PixelEdges {
+    double di[3], dj[3], at[3], inverse[3];
+  };
+  struct PixelTriangle {
+    int index;  // in the mesh
+    CellRange bounds;
+    PixelEdges edges;
+  };
+  // Whether mesh triangle `index` is intact, faces the camera and its pixel bounds meet the
+  // rectangle; then what the rasterisation needs of it.
+  bool FacingPixels(int index, PixelTriangle& kept) const;
+  std::vector<Vec2<double>> projected_;  // per vertex: its pixel coordinates, or infinite
+  std::vector<PixelTriangle> pixelTriangles_;
+  std::vector<std::vector<PixelTriangle>> pixelPieces_;  // (while building)
+  std::vector<int> bandStart_, bandTriangles_;  // the kept triangles by row band, as Grid's cells
 };
 
 }  // namespace fm

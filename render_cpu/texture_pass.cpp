@@ -10,6 +10,7 @@
 #include <exception>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -22,6 +23,7 @@
 #include "core/error.h"
 #include "core/shading.h"
 #include "core/mip_texture.h"
+#include "core/pixel_rays.h"
 #include "core/texture_lookup.h"
 
 namespace fm {
@@ -178,7 +180,9 @@ LookupPool& Lookups() {
 
 struct Target {
   const TexturedObject* textured;
-  std::unique_ptr<UvLookup> lookup;
+  // By the pixels' rays; for the hits those do not settle, by nearest triangle (built only when
+  // there are such hits, for the box of their points).
+  std::unique_ptr<UvLookup> pixels, nearest;
   MaterialView<double> material;
   std::shared_ptr<const MipTexture> image;  // an image texture's texels
   // Per chart: whether t is clamped. An angular chart whose samples' v stays within [0, 1] is a
@@ -188,10 +192,11 @@ struct Target {
 
   Target(const TexturedObject& t, const MaterialView<double>& m) : textured(&t), material(m) {}
 
-  // Queries will be at points in [queryLo, queryHi] only.
-  void Build(Vec3<double> queryLo, Vec3<double> queryHi, const ParallelFor& parallel) {
-    lookup = Lookups().Take();
-    lookup->Build(textured->mesh, queryLo, queryHi, parallel);
+  // Queries will be at the pixels of [x0, x1) × [y0, y1).
+  void Build(const CameraView<double>& camera, int x0, int y0, int x1, int y1,
+             const ParallelFor& parallel) {
+    pixels = Lookups().Take();
+    pixels->BuildForPixels(textured->mesh, camera, x0, y0, x1, y1, parallel);
     const TextureMesh& mesh = textured->mesh;
     clampV.assign(mesh.uPeriods.size(), 1);
     for (std::size_t c = 0; c < mesh.uPeriods.size(); ++c)
@@ -203,8 +208,15 @@ struct Target {
     }
   }
 
+  // Queries the pixels leave will be at points in [queryLo, queryHi].
+  void BuildNearest(Vec3<double> queryLo, Vec3<double> queryHi, const ParallelFor& parallel) {
+    nearest = Lookups().Take();
+    nearest->Build(textured->mesh, queryLo, queryHi, parallel);
+  }
+
   ~Target() {
-    if (lookup) Lookups().Give(std::move(lookup));
+    if (pixels) Lookups().Give(std::move(pixels));
+    if (nearest) Lookups().Give(std::move(nearest));
   }
   Target(Target&&) = default;
 
@@ -224,33 +236,41 @@ Vec3<double> OnTangentPlane(Vec3<double> origin, Vec3<double> direction, Vec3<do
   return origin + t * direction - p;
 }
 
-// The pixel's footprint on the surface: where the rays of the pixels across and down from (i, j)
-// meet the tangent plane at p, less p. Those rays differ from the pixel's own by the camera's
-// PixelSteps, so they need not be normalised or worked out afresh.
-void Footprint(const CameraView<double>& camera, Vec3<double> across, Vec3<double> down, int i,
-               int j, Vec3<double> p, Vec3<double> n, Vec3<double>& dPdx, Vec3<double>& dPdy) {
+// The pixel's footprint on the surface: where the rays of the pixels across and down from it
+// meet the tangent plane at p, less p. Those rays differ from the pixel's own (from `origin` along
+// `direction`, as PixelRays::Unnormalised gives it) by the camera's PixelSteps, so they need not be
+// normalised or worked out afresh.
+void Footprint(const CameraView<double>& camera, Vec3<double> across, Vec3<double> down,
+               Vec3<double> origin, Vec3<double> direction, Vec3<double> p, Vec3<double> n,
+               Vec3<double>& dPdx, Vec3<double>& dPdy) {
   if (camera.orthographic) {
-    const Vec3<double> origin = CameraRay(camera, i, j).origin;
-    dPdx = OnTangentPlane(origin + across, camera.forward, p, n);
-    dPdy = OnTangentPlane(origin + down, camera.forward, p, n);
+    dPdx = OnTangentPlane(origin + across, direction, p, n);
+    dPdy = OnTangentPlane(origin + down, direction, p, n);
   } else {
-    const Vec3<double> direction = CameraDirection(camera, i, j);
-    dPdx = OnTangentPlane(camera.position, direction + across, p, n);
-    dPdy = OnTangentPlane(camera.position, direction + down, p, n);
+    dPdx = OnTangentPlane(origin, direction + across, p, n);
+    dPdy = OnTangentPlane(origin, direction + down, p, n);
   }
 }
 
-// The surface point and unit normal the geometry left at a hit, and the pixel's ray; false where
-// depth or normal is unusable. What the lookup is asked and what its query box is made of.
-bool HitAt(const CameraView<double>& camera, int width, const TexturedHit& hit, int& i, int& j,
-           Ray<double>& ray, Vec3<double>& p, Vec3<double>& n) {
+// What the pass works from at a hit: its pixel, the pixel's ray (unnormalised as
+// PixelRays::Unnormalised gives it, and CameraRay's), and the surface point and unit normal the
+// geometry left there.
+struct HitPoint {
+  int i, j;
+  Vec3<double> origin, direction;
+  Ray<double> ray;
+  Vec3<double> p, n;
+};
+
+// False where the hit's depth or normal is unusable (not Colourable).
+bool HitAt(const PixelRays& rays, int width, const TexturedHit& hit, HitPoint& at) {
   if (!Colourable(hit)) return false;
-  n = Vec3<double>(hit.normal[0], hit.normal[1], hit.normal[2]);
-  n /= glm::length(n);
-  i = int(hit.pixel % std::uint32_t(width));
-  j = int(hit.pixel / std::uint32_t(width));
-  ray = CameraRay(camera, i, j);
-  p = ray.origin + double(hit.depth) * ray.direction;
+  at.n = glm::normalize(Vec3<double>(hit.normal[0], hit.normal[1], hit.normal[2]));
+  at.j = int(hit.pixel / std::uint32_t(width));
+  at.i = int(hit.pixel - std::uint32_t(at.j) * std::uint32_t(width));
+  rays.Unnormalised(at.i, at.j, at.origin, at.direction);
+  at.ray = rays.RayOf(at.i, at.j);
+  at.p = at.ray.origin + double(hit.depth) * at.ray.direction;
   return true;
 }
 
@@ -345,37 +365,39 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
     }
   };
 
-  // The box of the points each target's lookup will be asked about (min and max, so the same
-  // whatever thread saw which hit), then a lookup for each textured object in view, indexing
-  // only what those queries reach; one object after another, each built on all the threads.
+  // The pixel bounds of each target's hits (min and max, so the same whatever thread saw which
+  // hit), then a lookup for each textured object in view over those pixels; one object after
+  // another, each built on all the threads.
   const CameraView<double>& camera = scene.camera;
-  std::vector<Vec3<double>> queryLo(targets.size(), Vec3<double>(Infinity<double>()));
-  std::vector<Vec3<double>> queryHi(targets.size(), Vec3<double>(-Infinity<double>()));
-  std::vector<char> inView(targets.size(), 0);
+  struct Bounds {
+    int lo[2] = {std::numeric_limits<int>::max(), std::numeric_limits<int>::max()};
+    int hi[2] = {-1, -1};
+    void Add(int i, int j) {
+      lo[0] = std::min(lo[0], i);
+      lo[1] = std::min(lo[1], j);
+      hi[0] = std::max(hi[0], i);
+      hi[1] = std::max(hi[1], j);
+    }
+    void Add(const Bounds& b) {
+      if (b.hi[0] < 0) return;
+      Add(b.lo[0], b.lo[1]);
+      Add(b.hi[0], b.hi[1]);
+    }
+  };
+  std::vector<Bounds> bounds(targets.size());
   {
     std::mutex mutex;
     std::atomic<int> nextChunk{0};
     OnThreads(count, [&] {
-      std::vector<Vec3<double>> lo(targets.size(), Vec3<double>(Infinity<double>()));
-      std::vector<Vec3<double>> hi(targets.size(), Vec3<double>(-Infinity<double>()));
-      std::vector<char> seen(targets.size(), 0);
+      std::vector<Bounds> mine(targets.size());
       forEachChunk(nextChunk, [&](const TexturedHit& h) {
         const int k = targetOfHit(h);
-        if (k < 0) return;
-        seen[std::size_t(k)] = 1;
-        int i, j;
-        Ray<double> ray;
-        Vec3<double> p, n;
-        if (!HitAt(camera, frame.width, h, i, j, ray, p, n)) return;
-        lo[std::size_t(k)] = glm::min(lo[std::size_t(k)], p);  // a NaN coordinate leaves it
-        hi[std::size_t(k)] = glm::max(hi[std::size_t(k)], p);
+        if (k < 0 || !Colourable(h)) return;
+        mine[std::size_t(k)].Add(int(h.pixel % std::uint32_t(frame.width)),
+                                 int(h.pixel / std::uint32_t(frame.width)));
       });
       const std::lock_guard<std::mutex> lock(mutex);
-      for (std::size_t k = 0; k < targets.size(); ++k) {
-        queryLo[k] = glm::min(queryLo[k], lo[k]);
-        queryHi[k] = glm::max(queryHi[k], hi[k]);
-        inView[k] = inView[k] || seen[k];
-      }
+      for (std::size_t k = 0; k < targets.size(); ++k) bounds[k].Add(mine[k]);
     });
   }
   const ParallelFor parallel = [&](int pieces, const std::function<void(int)>& work) {
@@ -385,47 +407,91 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
     });
   };
   for (std::size_t k = 0; k < targets.size(); ++k)
-    if (inView[k]) targets[k].Build(queryLo[k], queryHi[k], parallel);
+    if (bounds[k].hi[0] >= 0)
+      targets[k].Build(camera, bounds[k].lo[0], bounds[k].lo[1], bounds[k].hi[0] + 1,
+                       bounds[k].hi[1] + 1, parallel);
 
+  const PixelRays rays(camera, 0, 0, frame.width, frame.height);
   Vec3<double> across, down;
   PixelSteps(camera, across, down);
-  std::atomic<int> next{0};
-  OnThreads(count, [&] {
-    forEachChunk(next, [&](const TexturedHit& h) {
-      const int k = targetOfHit(h);
-      if (k < 0) return;
-      const Target& target = targets[std::size_t(k)];
-      int i, j;
-      Ray<double> ray;
-      Vec3<double> p, n;
-      if (!HitAt(camera, frame.width, h, i, j, ray, p, n)) return;
-      const UvHit hit = target.lookup->At(p, n);
-      const TextureSource& source = target.textured->source;
-      Vec3<double> color = target.material.color;  // where the samples give no coordinates
-      if (hit.found && source.kind == TextureSource::Kind::Checker) {
-        color = CheckerColor(source, hit.uv);
-      } else if (hit.found) {
-        Vec3<double> dPdx, dPdy;
-        Footprint(camera, across, down, i, j, p, n, dPdx, dPdy);
-        color = target.image->Sample(
-            hit.uv.x, hit.uv.y, glm::dot(hit.dUdP, dPdx), glm::dot(hit.dVdP, dPdx),
-            glm::dot(hit.dUdP, dPdy), glm::dot(hit.dVdP, dPdy), TextureWrap::Periodic,
-            target.ClampV(hit.chart) ? TextureWrap::Clamp : TextureWrap::Periodic);
-      }
-      MaterialView<double> material = target.material;
-      material.color = color;
-      const Vec3<double> c = ShadeBlinnPhong(material, scene.lights.data(),
-                                             int(scene.lights.size()), p, n, -ray.direction);
-      float* rgba = &frame.rgba[std::size_t(h.pixel) * 4];
-      rgba[0] = float(c.x);
-      rgba[1] = float(c.y);
-      rgba[2] = float(c.z);
-      rgba[3] = 1.0f;
-      if (uv && hit.found) {
-        frame.uv[std::size_t(h.pixel) * 2 + 0] = float(hit.uv.x);
-        frame.uv[std::size_t(h.pixel) * 2 + 1] = float(hit.uv.y);
+  // Colours the pixel of hit h from the coordinates its target's lookup gave.
+  auto colour = [&](const TexturedHit& h, const Target& target, const HitPoint& at,
+                    const UvHit& hit) {
+    const TextureSource& source = target.textured->source;
+    Vec3<double> color = target.material.color;  // where the samples give no coordinates
+    if (hit.found && source.kind == TextureSource::Kind::Checker) {
+      color = CheckerColor(source, hit.uv);
+    } else if (hit.found) {
+      Vec3<double> dPdx, dPdy;
+      Footprint(camera, across, down, at.origin, at.direction, at.p, at.n, dPdx, dPdy);
+      color = target.image->Sample(
+          hit.uv.x, hit.uv.y, glm::dot(hit.dUdP, dPdx), glm::dot(hit.dVdP, dPdx),
+          glm::dot(hit.dUdP, dPdy), glm::dot(hit.dVdP, dPdy), TextureWrap::Periodic,
+          target.ClampV(hit.chart) ? TextureWrap::Clamp : TextureWrap::Periodic);
+    }
+    MaterialView<double> material = target.material;
+    material.color = color;
+    const Vec3<double> c = ShadeBlinnPhong(material, scene.lights.data(),
+                                           int(scene.lights.size()), at.p, at.n,
+                                           -at.ray.direction);
+    float* rgba = &frame.rgba[std::size_t(h.pixel) * 4];
+    rgba[0] = float(c.x);
+    rgba[1] = float(c.y);
+    rgba[2] = float(c.z);
+    rgba[3] = 1.0f;
+    if (uv && hit.found) {
+      frame.uv[std::size_t(h.pixel) * 2 + 0] = float(hit.uv.x);
+      frame.uv[std::size_t(h.pixel) * 2 + 1] = float(hit.uv.y);
+    }
+  };
+  // The hits the pixels' lookups settle; the others kept (in no particular order) with the box
+  // of their points per target.
+  std::vector<const TexturedHit*> left;
+  std::vector<Vec3<double>> leftLo(targets.size(), Vec3<double>(Infinity<double>()));
+  std::vector<Vec3<double>> leftHi(targets.size(), Vec3<double>(-Infinity<double>()));
+  {
+    std::mutex mutex;
+    std::atomic<int> next{0};
+    OnThreads(count, [&] {
+      std::vector<const TexturedHit*> mine;
+      std::vector<Vec3<double>> lo(targets.size(), Vec3<double>(Infinity<double>()));
+      std::vector<Vec3<double>> hi(targets.size(), Vec3<double>(-Infinity<double>()));
+      forEachChunk(next, [&](const TexturedHit& h) {
+        const int k = targetOfHit(h);
+        if (k < 0) return;
+        HitPoint at;
+        if (!HitAt(rays, frame.width, h, at)) return;
+        const Target& target = targets[std::size_t(k)];
+        UvHit hit;
+        if (target.pixels->AtPixel(at.i, at.j, at.p, at.n, hit)) {
+          colour(h, target, at, hit);
+        } else {
+          mine.push_back(&h);
+          lo[std::size_t(k)] = glm::min(lo[std::size_t(k)], at.p);  // a NaN coordinate leaves it
+          hi[std::size_t(k)] = glm::max(hi[std::size_t(k)], at.p);
+        }
+      });
+      const std::lock_guard<std::mutex> lock(mutex);
+      left.insert(left.end(), mine.begin(), mine.end());
+      for (std::size_t k = 0; k < targets.size(); ++k) {
+        leftLo[k] = glm::min(leftLo[k], lo[k]);
+        leftHi[k] = glm::max(leftHi[k], hi[k]);
       }
     });
+  }
+  if (left.empty()) return;
+  for (std::size_t k = 0; k < targets.size(); ++k)
+    if (leftLo[k].x <= leftHi[k].x) targets[k].BuildNearest(leftLo[k], leftHi[k], parallel);
+  std::atomic<std::size_t> nextLeft{0};
+  OnThreads(std::min<int>(count, int(std::min<std::size_t>(left.size(), 1 << 20))), [&] {
+    for (std::size_t q; (q = nextLeft.fetch_add(64)) < left.size();)
+      for (std::size_t e = std::min(left.size(), q + 64); q < e; ++q) {
+        const TexturedHit& h = *left[q];
+        const Target& target = targets[std::size_t(targetOfHit(h))];
+        HitPoint at;
+        HitAt(rays, frame.width, h, at);  // true: it was true the first time
+        colour(h, target, at, target.nearest ? target.nearest->At(at.p, at.n) : UvHit{});
+      }
   });
 }
 

@@ -517,5 +517,209 @@ TEST(UvLookup, ParallelBuildAnswersAsASerialOne) {
   }
 }
 
+// The pixel lookup, against ray casts through every triangle of the mesh.
+
+// Where the ray from o along unit d first meets an intact triangle of `mesh` facing back along
+// it (Möller–Trumbore): its index, the parameter and the barycentric weights; −1 if none.
+int CastRay(const TextureMesh& mesh, Vec3<double> o, Vec3<double> d, double& t, Vec3<double>& w) {
+  int found = -1;
+  t = Infinity<double>();
+  for (int k = 0; k < int(mesh.triangles.size()); ++k) {
+    const auto& tri = mesh.triangles[std::size_t(k)];
+    const Vec3<double> a = mesh.positions[tri[0]], b = mesh.positions[tri[1]],
+                       c = mesh.positions[tri[2]];
+    const Vec3<double> e1 = b - a, e2 = c - a;
+    if (!(glm::dot(glm::cross(e1, e2), d) < 0.0)) continue;  // faces away, or degenerate
+    const Vec3<double> pv = glm::cross(d, e2);
+    const double det = glm::dot(e1, pv);
+    const Vec3<double> tv = o - a;
+    const double u = glm::dot(tv, pv) / det;
+    const Vec3<double> qv = glm::cross(tv, e1);
+    const double v = glm::dot(d, qv) / det;
+    const double s = glm::dot(e2, qv) / det;
+    if (u < 0.0 || v < 0.0 || u + v > 1.0 || !(s > 0.0) || s >= t) continue;
+    t = s;
+    w = {1.0 - u - v, u, v};
+    found = k;
+  }
+  return found;
+}
+
+// Triangle k's coordinates at barycentric weights w, u unwrapped next to its first vertex's.
+Vec2<double> UvOn(const TextureMesh& mesh, int k, Vec3<double> w) {
+  const auto& t = mesh.triangles[std::size_t(k)];
+  const Vec2<double> ua = mesh.uvs[t[0]];
+  const double ub = Unwrap(mesh.uvs[t[1]].x, ua.x, 1.0), uc = Unwrap(mesh.uvs[t[2]].x, ua.x, 1.0);
+  return {w.x * ua.x + w.y * ub + w.z * uc,
+          w.x * ua.y + w.y * mesh.uvs[t[1]].y + w.z * mesh.uvs[t[2]].y};
+}
+
+Vec3<double> FaceNormal(const TextureMesh& mesh, int k) {
+  const auto& t = mesh.triangles[std::size_t(k)];
+  return glm::normalize(glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                                   mesh.positions[t[2]] - mesh.positions[t[0]]));
+}
+
+// Where the ray first meets the sphere of `radius` about the origin, or false.
+bool OnSphere(const Ray<double>& ray, double radius, Vec3<double>& p) {
+  const double b = glm::dot(ray.origin, ray.direction);
+  const double c = glm::dot(ray.origin, ray.origin) - radius * radius;
+  const double disc = b * b - c;
+  if (!(disc > 0.0)) return false;
+  p = ray.origin + (-b - std::sqrt(disc)) * ray.direction;
+  return true;
+}
+
+std::vector<CameraView<double>> SphereCameras(int width, int height) {
+  return {MakeCamera({0.4, -3.1, 1.0}, {0.0, 0.0, 0.0}, kUp, false, 45.0, 0.0, width, height),
+          MakeCamera({2.5, -2.0, 0.8}, {0.0, 0.0, 0.0}, kUp, true, 0.0, 2.6, width, height)};
+}
+
+TEST(UvLookup, PixelsInterpolateWhereTheirRaysMeetTheMesh) {
+  const TextureMesh mesh = UnitSphere();
+  for (const CameraView<double>& camera : SphereCameras(72, 54)) {
+    UvLookup lookup;
+    lookup.BuildForPixels(mesh, camera, 0, 0, camera.width, camera.height);
+    int answered = 0;
+    for (int j = 0; j < camera.height; ++j)
+      for (int i = 0; i < camera.width; ++i) {
+        const Ray<double> ray = CameraRay(camera, i, j);
+        Vec3<double> p;
+        double t;
+        Vec3<double> w;
+        if (!OnSphere(ray, 1.0, p)) continue;
+        const int k = CastRay(mesh, ray.origin, ray.direction, t, w);
+        const Vec3<double> n = glm::normalize(p);
+        const Vec3<double> q = ray.origin + t * ray.direction;
+        // Away from the guards' limits (a tenth of the spacing, 60°), where the rule is plain.
+        if (k < 0 || !(glm::length(q - p) < 0.009) || !(glm::dot(FaceNormal(mesh, k), n) > 0.55))
+          continue;
+        if (std::hypot(p.x, p.y) < 0.2) continue;  // u is singular at the poles
+        UvHit hit;
+        ASSERT_TRUE(lookup.AtPixel(i, j, p, n, hit)) << i << ", " << j;
+        EXPECT_EQ(hit.source, UvSource::Triangle);
+        const Vec2<double> expected = UvOn(mesh, k, w);
+        EXPECT_NEAR(Unwrap(hit.uv.x, expected.x, 1.0), expected.x, 1e-9) << i << ", " << j;
+        EXPECT_NEAR(hit.uv.y, expected.y, 1e-9) << i << ", " << j;
+        ++answered;
+      }
+    EXPECT_GT(answered, 1200) << (camera.orthographic ? "orthographic" : "perspective");
+  }
+}
+
+TEST(UvLookup, PixelOffItsTriangleTakesTheNearestOfItsNeighbours) {
+  // The surface a little outside the mesh: no pixel's own triangle is near enough, so each
+  // takes the nearest point of the triangles its neighbours' rays meet (2 pixels about it).
+  const TextureMesh mesh = UnitSphere();
+  const CameraView<double> camera = SphereCameras(48, 36)[0];
+  UvLookup lookup;
+  lookup.BuildForPixels(mesh, camera, 0, 0, camera.width, camera.height);
+  auto nearestOf = [&](int k, Vec3<double> p, Vec3<double>& w) {
+    const auto& t = mesh.triangles[std::size_t(k)];
+    const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]],
+                       c = mesh.positions[t[2]];
+    // Sampled finely: the nearest of a 200-step barycentric grid, within its spacing of exact.
+    double best = Infinity<double>();
+    for (int x = 0; x <= 200; ++x)
+      for (int y = 0; x + y <= 200; ++y) {
+        const Vec3<double> v(1.0 - (x + y) / 200.0, x / 200.0, y / 200.0);
+        const double d = glm::length(p - (v.x * a + v.y * b + v.z * c));
+        if (d < best) {
+          best = d;
+          w = v;
+        }
+      }
+    return best;
+  };
+  int answered = 0;
+  for (int j = 4; j < camera.height - 4; j += 3)
+    for (int i = 4; i < camera.width - 4; i += 3) {
+      const Ray<double> ray = CameraRay(camera, i, j);
+      Vec3<double> p;
+      if (!OnSphere(ray, 1.03, p)) continue;
+      const Vec3<double> n = glm::normalize(p);
+      if (std::hypot(n.x, n.y) < 0.3 || glm::dot(n, -ray.direction) < 0.5) continue;
+      double bestDistance = Infinity<double>();
+      Vec2<double> expected(0.0);
+      for (int y = j - 2; y <= j + 2; ++y)
+        for (int x = i - 2; x <= i + 2; ++x) {
+          const Ray<double> r = CameraRay(camera, x, y);
+          double t;
+          Vec3<double> w;
+          const int k = CastRay(mesh, r.origin, r.direction, t, w);
+          if (k < 0 || !(glm::dot(FaceNormal(mesh, k), n) > 0.5)) continue;
+          const double d = nearestOf(k, p, w);
+          if (d < bestDistance) {
+            bestDistance = d;
+            expected = UvOn(mesh, k, w);
+          }
+        }
+      if (!(bestDistance < 0.15)) continue;
+      UvHit hit;
+      ASSERT_TRUE(lookup.AtPixel(i, j, p, n, hit)) << i << ", " << j;
+      // Within what the grid of the reference can tell apart (the coordinates change by about
+      // 0.1 over a triangle).
+      EXPECT_NEAR(Unwrap(hit.uv.x, expected.x, 1.0), expected.x, 2e-3) << i << ", " << j;
+      EXPECT_NEAR(hit.uv.y, expected.y, 2e-3) << i << ", " << j;
+      ++answered;
+    }
+  EXPECT_GT(answered, 40);
+}
+
+TEST(UvLookup, PixelFindsNothingFacingAwayFarOrOutsideItsRectangle) {
+  const TextureMesh mesh = UnitSphere();
+  const CameraView<double> camera = SphereCameras(48, 36)[0];
+  UvLookup lookup;
+  lookup.BuildForPixels(mesh, camera, 8, 6, 40, 30);
+  const int i = 24, j = 18;  // the middle of the sphere's image
+  Vec3<double> p;
+  ASSERT_TRUE(OnSphere(CameraRay(camera, i, j), 1.0, p));
+  const Vec3<double> n = glm::normalize(p);
+  UvHit hit;
+  ASSERT_TRUE(lookup.AtPixel(i, j, p, n, hit));
+  const UvHit before = hit;
+  // The far side of a thin sheet: no triangle about the pixel faces its way.
+  EXPECT_FALSE(lookup.AtPixel(i, j, p, -n, hit));
+  // A point more than 1.5 spacings from every triangle about the pixel.
+  EXPECT_FALSE(lookup.AtPixel(i, j, p * 1.2, n, hit));
+  // Pixels beyond the rectangle the lookup was built for.
+  EXPECT_FALSE(lookup.AtPixel(7, j, p, n, hit));
+  EXPECT_FALSE(lookup.AtPixel(i, 30, p, n, hit));
+  EXPECT_EQ(hit.uv, before.uv);  // untouched by the misses
+}
+
+TEST(UvLookup, ParallelPixelBuildAnswersAsASerialOne) {
+  const TextureMesh mesh = UnitSphere();
+  const CameraView<double> camera = SphereCameras(64, 48)[0];
+  UvLookup serial, parallel;
+  serial.BuildForPixels(mesh, camera, 0, 0, 64, 48);
+  int largest = 0;
+  const ParallelFor backwards = [&](int count, const std::function<void(int)>& work) {
+    largest = std::max(largest, count);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 3; ++t)
+      threads.emplace_back([&, t] {
+        for (int k = count - 1 - t; k >= 0; k -= 3) work(k);
+      });
+    for (std::thread& t : threads) t.join();
+  };
+  parallel.BuildForPixels(mesh, camera, 0, 0, 64, 48, backwards);
+  EXPECT_GT(largest, 3);
+  int found = 0;
+  for (int j = 0; j < 48; ++j)
+    for (int i = 0; i < 64; ++i) {
+      Vec3<double> p;
+      if (!OnSphere(CameraRay(camera, i, j), 1.0, p)) continue;
+      UvHit a, b;
+      const bool fa = serial.AtPixel(i, j, p, glm::normalize(p), a);
+      ASSERT_EQ(fa, parallel.AtPixel(i, j, p, glm::normalize(p), b));
+      EXPECT_EQ(a.uv, b.uv);
+      EXPECT_EQ(a.dUdP, b.dUdP);
+      EXPECT_EQ(a.dVdP, b.dVdP);
+      found += fa;
+    }
+  EXPECT_GT(found, 900);
+}
+
 }  // namespace
 }  // namespace fm

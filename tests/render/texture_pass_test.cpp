@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/polygonize.h"
 #include "core/shapes.h"
+#include "core/texture_lookup.h"
 #include "render_cpu/renderer.h"
 #include "tests/tools/temp_dir.h"
 
@@ -138,8 +139,12 @@ TEST(TexturePass, CheckerPixelsAreShadedCheckerColours) {
     a += isA;
     b += isB;
     if (px.sinTheta < 0.3) continue;  // u is singular at the pole
-    // The uv written matches the chart at the hit point: within 1% of the mesh spacing on the
-    // sphere (linear interpolation over triangles of side 0.1).
+    // At the grazing rim the mesh, inscribed in the sphere, is missed by the pixel's ray, and the
+    // coordinates come from the triangles about the pixel that face the camera (a pixel there
+    // is half a spacing wide): not checked against the chart.
+    if (glm::dot(px.n, px.toEye) < 0.1) continue;
+    // The uv written matches the chart at the hit point: within a tenth of the mesh spacing on
+    // the sphere (linear interpolation over triangles of side 0.1).
     const Vec2<double> uv(frame.uv[px.idx * 2], frame.uv[px.idx * 2 + 1]);
     EXPECT_NEAR((Unwrap(uv.x, px.uv.x, 1.0) - px.uv.x) * kTwoPi * px.sinTheta, 0.0, 1e-2);
     EXPECT_NEAR((uv.y - px.uv.y) * 0.5 * kTwoPi, 0.0, 1e-2);
@@ -298,6 +303,29 @@ TEST(TexturePass, GreyImageGivesGrey) {
 }
 
 // Calls check(scene) on the 64×48 ball scene coloured by the checker, then by the quadrant image.
+// Where the pixels' rays meet no triangle near the surface (the mesh shrunk to 0.8 of the
+// sphere, 0.2 inside it, beyond 1.5 spacings), every pixel takes the lookup by nearest triangle
+// and sample: its coordinates are UvLookup::At's at the hit point.
+TEST(TexturePass, HitsThePixelsCannotPlaceTakeTheNearestSamples) {
+  SceneData scene = BallScene(48, 36, Checker());
+  for (Vec3<double>& p : scene.textured[0].mesh.positions) p *= 0.8;
+  const FrameBuffers geometry = Geometry(scene);
+  FrameBuffers frame = geometry;
+  ApplyTextures(scene, frame, 2);
+  const UvLookup nearest(scene.textured[0].mesh);
+  const std::vector<Pixel> pixels = BallPixels(scene, frame);
+  ASSERT_GT(pixels.size(), 300u);
+  for (const Pixel& px : pixels) {
+    const UvHit hit = nearest.At(px.p, px.n);
+    ASSERT_TRUE(hit.found);
+    ASSERT_NE(hit.source, UvSource::Triangle);
+    EXPECT_EQ(frame.uv[px.idx * 2], float(hit.uv.x)) << "pixel " << px.idx;
+    EXPECT_EQ(frame.uv[px.idx * 2 + 1], float(hit.uv.y)) << "pixel " << px.idx;
+    EXPECT_TRUE(SameColor(&frame.rgba[px.idx * 4],
+                          Shaded(scene, px, CheckerColor(scene.textured[0].source, hit.uv))));
+  }
+}
+
 template <class Check> void ForCheckerAndImage(const Check& check) {
   test::TempDir dir;
   const std::string path = (dir / "quadrants.png").string();
