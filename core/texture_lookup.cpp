@@ -479,7 +479,6 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
                               int y0, int x1, int y1, const ParallelFor& parallel) {
   mesh_ = &mesh;
   camera_ = camera;
-  rays_ = PixelRays(camera, x0, y0, std::max(x0, x1), std::max(y0, y1));
   rect_[0] = x0;
   rect_[1] = y0;
   rect_[2] = std::max(x0, x1);
@@ -489,10 +488,10 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
   pixelTriangles_.clear();
   Vec3<double> lo, hi;
   const int usableCount = MarkUsable(lo, hi);
-  const std::size_t pixels = std::size_t(rect_[2] - x0) * std::size_t(rect_[3] - y0);
-  pixelTriangle_.assign(pixels, -1);
-  pixelDepth_.assign(pixels, Infinity<double>());
-  if (usableCount == 0 || pixels == 0) return;
+  if (usableCount == 0 || rect_[0] == rect_[2] || rect_[1] == rect_[3]) {
+    rect_[2] = rect_[0];  // no pixel: every AtPixel is outside
+    return;
+  }
   const double spacing = SpacingOf(mesh, usable_, lo, hi, usableCount);
   reach_ = 1.5 * spacing;
   pixelNear_ = 0.1 * spacing;
@@ -523,11 +522,29 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
               }
               pixelPieces_[std::size_t(piece)] = std::move(out);
             });
+  // The rectangle shrinks to the kept triangles' pixels: the rest can hold no triangle.
+  int bounds[4] = {rect_[2], rect_[3], rect_[0] - 1, rect_[1] - 1};
   for (const std::vector<PixelTriangle>& piece : pixelPieces_)
     for (const PixelTriangle& kept : piece) {
       pixelTriangles_.push_back(kept);
       keptTriangles_.push_back(kept.index);
+      for (int a = 0; a < 2; ++a) {
+        bounds[a] = std::min(bounds[a], kept.bounds.lo[a]);
+        bounds[a + 2] = std::max(bounds[a + 2], kept.bounds.hi[a]);
+      }
     }
+  if (pixelTriangles_.empty()) {
+    rect_[2] = rect_[0];
+    return;
+  }
+  for (int a = 0; a < 2; ++a) {
+    rect_[a] = bounds[a];
+    rect_[a + 2] = bounds[a + 2] + 1;
+  }
+  rays_ = PixelRays(camera, rect_[0], rect_[1], rect_[2], rect_[3]);
+  const std::size_t pixels = std::size_t(rect_[2] - rect_[0]) * std::size_t(rect_[3] - rect_[1]);
+  pixelTriangle_.assign(pixels, -1);
+  pixelDepth_.assign(pixels, Infinity<double>());
   FillRecords(parallel, /*withPlanes=*/false);
   Rasterise(parallel);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -103,11 +104,12 @@ PixelRect TileRect(const Tiling& tiling, int tile) {
           std::min(y0 + tiling.tileSize, tiling.height)};
 }
 
-// Where a worker keeps the pixels of textured objects for the texture pass (TexturedHit), when
-// the scene has any.
+// The texture pass a worker hands the pixels of textured objects to (TexturedHit) as it renders
+// them, when the scene has any, and where it keeps those the pass leaves for its end.
 struct HitSink {
   const std::vector<char>* textured = nullptr;  // per scene object: whether it is textured
-  std::vector<TexturedHit>* hits = nullptr;
+  const TexturePass* pass = nullptr;
+  std::vector<TexturedHit>* left = nullptr;
 };
 
 template <class T>
@@ -119,18 +121,16 @@ void RenderRect(const SceneView<T>& scene, const TraceSettings& trace, int width
       MaterialView<T> material;
       PixelResult<T> px = TracePixel(scene, trace, i, j, ray, material);
       const std::size_t idx = std::size_t(j) * std::size_t(width) + std::size_t(i);
-      bool shadeHere = px.object >= 0;
-      if (sink.hits && px.object >= 0 && px.object < int(sink.textured->size()) &&
+      bool textured = false;
+      TexturedHit hit;
+      if (sink.pass && px.object >= 0 && px.object < int(sink.textured->size()) &&
           (*sink.textured)[std::size_t(px.object)]) {
-        const TexturedHit hit{std::uint32_t(idx), px.object, float(px.depth),
-                              {float(px.normal.x), float(px.normal.y), float(px.normal.z)}};
+        hit = {std::uint32_t(idx), px.object, float(px.depth),
+               {float(px.normal.x), float(px.normal.y), float(px.normal.z)}};
         // The pass shades the pixel with its texture's colour: shading it here would be lost.
-        if (Colourable(hit)) {
-          sink.hits->push_back(hit);
-          shadeHere = false;
-        }
+        textured = Colourable(hit);
       }
-      if (shadeHere) px.color = ShadePixel(scene, ray, px, material);
+      if (px.object >= 0 && !textured) px.color = ShadePixel(scene, ray, px, material);
       float* rgba = &out.rgba[idx * 4];
       rgba[0] = float(px.color.x);
       rgba[1] = float(px.color.y);
@@ -144,6 +144,7 @@ void RenderRect(const SceneView<T>& scene, const TraceSettings& trace, int width
         n[1] = float(px.normal.y);
         n[2] = float(px.normal.z);
       }
+      if (textured && !sink.pass->Colour(hit)) sink.left->push_back(hit);
     }
   }
 }
@@ -180,21 +181,21 @@ std::uint64_t RenderPrunedTile(CellScene<T>& cells, const TraceSettings& trace, 
 template <class T>
 void RenderAll(const SceneData& scene, const RenderSettings& settings, const Tiling& tiling,
                const RenderControl& control, const std::vector<char>& textured,
-               std::vector<TexturedHit>& hits, FrameBuffers& out) {
+               const TexturePass* pass, std::vector<TexturedHit>& left, FrameBuffers& out) {
   const FlatScene<T> flat(scene);
   const SceneView<T>& view = flat.View();
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::atomic<std::uint64_t> activeSum{0};  // Σ over tiles of kept perturbations × tile pixels
   std::atomic<bool> stopped{false};
-  std::mutex progressMutex, hitsMutex;
+  std::mutex progressMutex, leftMutex;
   auto worker = [&] {
     CellScene<T> cells(flat);
-    std::vector<TexturedHit> workerHits;  // in no particular order: each pixel is independent
-    const HitSink sink{&textured, textured.empty() ? nullptr : &workerHits};
-    auto keepHits = [&] {
-      const std::lock_guard<std::mutex> lock(hitsMutex);
-      hits.insert(hits.end(), workerHits.begin(), workerHits.end());
+    std::vector<TexturedHit> workerLeft;  // in no particular order: each pixel is independent
+    const HitSink sink{&textured, pass, &workerLeft};
+    auto keepLeft = [&] {
+      const std::lock_guard<std::mutex> lock(leftMutex);
+      left.insert(left.end(), workerLeft.begin(), workerLeft.end());
     };
     for (;;) {
       if (control.cancel && control.cancel->load(std::memory_order_relaxed)) {
@@ -202,7 +203,7 @@ void RenderAll(const SceneData& scene, const RenderSettings& settings, const Til
         return;
       }
       const int tile = next.fetch_add(1);
-      if (tile >= tiling.Count()) return keepHits();
+      if (tile >= tiling.Count()) return keepLeft();
       const PixelRect rect = TileRect(tiling, tile);
       if (settings.prune) {
         activeSum += RenderPrunedTile(cells, settings.trace, tiling.width, tiling.height, rect,
@@ -266,18 +267,23 @@ FrameBuffers RenderFrame(const SceneData& sceneIn, const RenderSettings& setting
   if (settings.depth) out.depth.assign(pixels, 0.0f);
   if (settings.normal) out.normal.assign(pixels * 3, 0.0f);
   if (settings.object) out.object.assign(pixels, -1);
-  // The texture pass gets the pixels of textured objects as the tiles render them.
+  // The texture pass gets the pixels of textured objects as the tiles render them, and at the
+  // end those it could not colour then.
   const std::vector<char> textured = TexturedObjects(scene);
-  std::vector<TexturedHit> hits;
+  std::unique_ptr<TexturePass> pass;
+  if (!textured.empty())
+    pass = std::make_unique<TexturePass>(scene, out, settings.threads, settings.uv);
+  std::vector<TexturedHit> left;
 
   const int tile = settings.tileSize;
   const Tiling tiling{scene.width, scene.height, tile, (scene.width + tile - 1) / tile,
                       (scene.height + tile - 1) / tile};
   if (settings.precision == Precision::Float)
-    RenderAll<float>(scene, settings, tiling, control, textured, hits, out);
+    RenderAll<float>(scene, settings, tiling, control, textured, pass.get(), left, out);
   else
-    RenderAll<double>(scene, settings, tiling, control, textured, hits, out);
-  TextureHits(scene, hits, out, settings.threads, settings.uv);
+    RenderAll<double>(scene, settings, tiling, control, textured, pass.get(), left, out);
+  if (pass) pass->Finish(left);
+  pass.reset();
   return out;
 }
 

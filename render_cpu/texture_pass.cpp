@@ -33,6 +33,9 @@ namespace {
 // tiles.
 constexpr std::size_t kHitsPerChunk = 2048;
 
+// Pieces a lookup's build is split into: a few per thread.
+constexpr int kBuildPieces = 32;
+
 // How a file's stored values map to linear RGB, decided once per texture from its header.
 struct Decoding {
   enum class Kind { Linear, Srgb, Gamma } kind = Kind::Linear;
@@ -303,8 +306,65 @@ void CheckSize(std::size_t size, std::size_t expected, const char* name) {
 
 }  // namespace
 
-void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
-                 FrameBuffers& frame, int threads, bool uv) {
+// What a frame's pass keeps from its start to its end: the textured objects' lookups, images
+// and materials, and the pixels' rays.
+struct TexturePass::State {
+  const SceneData& scene;
+  FrameBuffers& frame;
+  bool uv;
+  int threads;
+  std::vector<int> targetOf;  // per scene object: its target, or −1
+  std::vector<Target> targets;
+  PixelRays rays;
+  Vec3<double> across, down;  // PixelSteps
+
+  State(const SceneData& s, FrameBuffers& f, bool u, int t) : scene(s), frame(f), uv(u), threads(t) {}
+
+  const Target* TargetOf(const TexturedHit& h) const {
+    const int k = h.object >= 0 && h.object < int(targetOf.size()) ? targetOf[std::size_t(h.object)]
+                                                                   : -1;
+    return k < 0 ? nullptr : &targets[std::size_t(k)];
+  }
+
+  // The colour of a hit's texture where the lookup put it.
+  Vec3<double> TextureColour(const Target& target, const HitPoint& at, const UvHit& hit) const {
+    const TextureSource& source = target.textured->source;
+    if (!hit.found) return target.material.color;  // the samples give no coordinates
+    if (source.kind == TextureSource::Kind::Checker) return CheckerColor(source, hit.uv);
+    Vec3<double> dPdx, dPdy;
+    Footprint(scene.camera, across, down, at.origin, at.direction, at.p, at.n, dPdx, dPdy);
+    return target.image->Sample(
+        hit.uv.x, hit.uv.y, glm::dot(hit.dUdP, dPdx), glm::dot(hit.dVdP, dPdx),
+        glm::dot(hit.dUdP, dPdy), glm::dot(hit.dVdP, dPdy), TextureWrap::Periodic,
+        target.ClampV(hit.chart) ? TextureWrap::Clamp : TextureWrap::Periodic);
+  }
+
+  // The hit's pixel shaded with the texture's colour there.
+  void Shade(const TexturedHit& h, const Target& target, const HitPoint& at,
+             const UvHit& hit) const {
+    MaterialView<double> material = target.material;
+    material.color = TextureColour(target, at, hit);
+    const Vec3<double> c = ShadeBlinnPhong(material, scene.lights.data(),
+                                           int(scene.lights.size()), at.p, at.n,
+                                           -at.ray.direction);
+    float* rgba = &frame.rgba[std::size_t(h.pixel) * 4];
+    rgba[0] = float(c.x);
+    rgba[1] = float(c.y);
+    rgba[2] = float(c.z);
+    rgba[3] = 1.0f;
+    if (uv && hit.found) {
+      frame.uv[std::size_t(h.pixel) * 2 + 0] = float(hit.uv.x);
+      frame.uv[std::size_t(h.pixel) * 2 + 1] = float(hit.uv.y);
+    }
+  }
+
+  int ThreadCount(std::size_t work) const {
+    const int count = threads > 0 ? threads : int(std::thread::hardware_concurrency());
+    return int(std::clamp<std::size_t>(std::size_t(std::max(count, 1)), 1, std::max<std::size_t>(work, 1)));
+  }
+};
+
+TexturePass::TexturePass(const SceneData& scene, FrameBuffers& frame, int threads, bool uv) {
   if (scene.textured.empty()) return;
   if (threads < 0) throw ValueError("thread count must not be negative");
   if (frame.width != scene.width || frame.height != scene.height ||
@@ -316,13 +376,11 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
   const std::size_t pixels =
       std::size_t(std::max(frame.width, 0)) * std::size_t(std::max(frame.height, 0));
   CheckSize(frame.rgba.size(), 4 * pixels, "rgba");
-  for (const TexturedHit& h : hits)
-    if (h.pixel >= pixels)
-      throw ValueError("texture pass: a hit at pixel " + std::to_string(h.pixel) +
-                       " is beyond the frame's " + std::to_string(pixels));
 
   // Everything that can fail is checked before a pixel changes.
-  std::vector<int> targetOf(scene.objects.size(), -1);
+  auto state = std::make_unique<State>(scene, frame, uv, threads);
+  std::vector<int>& targetOf = state->targetOf;
+  targetOf.assign(scene.objects.size(), -1);
   for (std::size_t k = 0; k < scene.textured.size(); ++k) {
     const TexturedObject& t = scene.textured[k];
     if (t.object < 0 || t.object >= int(scene.objects.size()))
@@ -341,7 +399,7 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
     if (scene.textured[k].source.kind == TextureSource::Kind::Image)
       images[k] = Images().Get(scene.textured[k].source.path);
 
-  std::vector<Target> targets;
+  std::vector<Target>& targets = state->targets;
   targets.reserve(scene.textured.size());
   for (std::size_t k = 0; k < scene.textured.size(); ++k) {
     const TexturedObject& t = scene.textured[k];
@@ -350,149 +408,100 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
     targets.back().image = images[k];
   }
   if (uv) frame.uv.assign(2 * pixels, 0.0f);
-  auto targetOfHit = [&](const TexturedHit& h) -> int {
-    return h.object >= 0 && h.object < int(targetOf.size()) ? targetOf[std::size_t(h.object)]
-                                                            : -1;
-  };
 
-  const int chunks = int((hits.size() + kHitsPerChunk - 1) / kHitsPerChunk);
-  int count = threads > 0 ? threads : int(std::thread::hardware_concurrency());
-  count = std::clamp(count, 1, std::max(1, chunks));
-  auto forEachChunk = [&](std::atomic<int>& next, const auto& visit) {
-    for (int chunk; (chunk = next.fetch_add(1)) < chunks;) {
-      const std::size_t end = std::min(hits.size(), std::size_t(chunk + 1) * kHitsPerChunk);
-      for (std::size_t h = std::size_t(chunk) * kHitsPerChunk; h < end; ++h) visit(hits[h]);
-    }
-  };
-
-  // The pixel bounds of each target's hits (min and max, so the same whatever thread saw which
-  // hit), then a lookup for each textured object in view over those pixels; one object after
-  // another, each built on all the threads.
-  const CameraView<double>& camera = scene.camera;
-  struct Bounds {
-    int lo[2] = {std::numeric_limits<int>::max(), std::numeric_limits<int>::max()};
-    int hi[2] = {-1, -1};
-    void Add(int i, int j) {
-      lo[0] = std::min(lo[0], i);
-      lo[1] = std::min(lo[1], j);
-      hi[0] = std::max(hi[0], i);
-      hi[1] = std::max(hi[1], j);
-    }
-    void Add(const Bounds& b) {
-      if (b.hi[0] < 0) return;
-      Add(b.lo[0], b.lo[1]);
-      Add(b.hi[0], b.hi[1]);
-    }
-  };
-  std::vector<Bounds> bounds(targets.size());
-  {
-    std::mutex mutex;
-    std::atomic<int> nextChunk{0};
-    OnThreads(count, [&] {
-      std::vector<Bounds> mine(targets.size());
-      forEachChunk(nextChunk, [&](const TexturedHit& h) {
-        const int k = targetOfHit(h);
-        if (k < 0 || !Colourable(h)) return;
-        mine[std::size_t(k)].Add(int(h.pixel % std::uint32_t(frame.width)),
-                                 int(h.pixel / std::uint32_t(frame.width)));
-      });
-      const std::lock_guard<std::mutex> lock(mutex);
-      for (std::size_t k = 0; k < targets.size(); ++k) bounds[k].Add(mine[k]);
-    });
-  }
-  const ParallelFor parallel = [&](int pieces, const std::function<void(int)>& work) {
+  // A lookup for each textured object over the frame's pixels (it keeps those its triangles
+  // cover), one object after another, each built on all the threads.
+  const int count = state->ThreadCount(kBuildPieces);
+  const ParallelFor parallel = [count](int pieces, const std::function<void(int)>& work) {
     std::atomic<int> nextPiece{0};
     OnThreads(std::min(count, pieces), [&] {
       for (int k; (k = nextPiece.fetch_add(1)) < pieces;) work(k);
     });
   };
-  for (std::size_t k = 0; k < targets.size(); ++k)
-    if (bounds[k].hi[0] >= 0)
-      targets[k].Build(camera, bounds[k].lo[0], bounds[k].lo[1], bounds[k].hi[0] + 1,
-                       bounds[k].hi[1] + 1, parallel);
+  for (Target& target : targets) target.Build(scene.camera, 0, 0, frame.width, frame.height, parallel);
+  state->rays = PixelRays(scene.camera, 0, 0, frame.width, frame.height);
+  PixelSteps(scene.camera, state->across, state->down);
+  state_ = std::move(state);
+}
 
-  const PixelRays rays(camera, 0, 0, frame.width, frame.height);
-  Vec3<double> across, down;
-  PixelSteps(camera, across, down);
-  // Colours the pixel of hit h from the coordinates its target's lookup gave.
-  auto colour = [&](const TexturedHit& h, const Target& target, const HitPoint& at,
-                    const UvHit& hit) {
-    const TextureSource& source = target.textured->source;
-    Vec3<double> color = target.material.color;  // where the samples give no coordinates
-    if (hit.found && source.kind == TextureSource::Kind::Checker) {
-      color = CheckerColor(source, hit.uv);
-    } else if (hit.found) {
-      Vec3<double> dPdx, dPdy;
-      Footprint(camera, across, down, at.origin, at.direction, at.p, at.n, dPdx, dPdy);
-      color = target.image->Sample(
-          hit.uv.x, hit.uv.y, glm::dot(hit.dUdP, dPdx), glm::dot(hit.dVdP, dPdx),
-          glm::dot(hit.dUdP, dPdy), glm::dot(hit.dVdP, dPdy), TextureWrap::Periodic,
-          target.ClampV(hit.chart) ? TextureWrap::Clamp : TextureWrap::Periodic);
-    }
-    MaterialView<double> material = target.material;
-    material.color = color;
-    const Vec3<double> c = ShadeBlinnPhong(material, scene.lights.data(),
-                                           int(scene.lights.size()), at.p, at.n,
-                                           -at.ray.direction);
-    float* rgba = &frame.rgba[std::size_t(h.pixel) * 4];
-    rgba[0] = float(c.x);
-    rgba[1] = float(c.y);
-    rgba[2] = float(c.z);
-    rgba[3] = 1.0f;
-    if (uv && hit.found) {
-      frame.uv[std::size_t(h.pixel) * 2 + 0] = float(hit.uv.x);
-      frame.uv[std::size_t(h.pixel) * 2 + 1] = float(hit.uv.y);
-    }
-  };
-  // The hits the pixels' lookups settle; the others kept (in no particular order) with the box
-  // of their points per target.
-  std::vector<const TexturedHit*> left;
-  std::vector<Vec3<double>> leftLo(targets.size(), Vec3<double>(Infinity<double>()));
-  std::vector<Vec3<double>> leftHi(targets.size(), Vec3<double>(-Infinity<double>()));
-  {
-    std::mutex mutex;
-    std::atomic<int> next{0};
-    OnThreads(count, [&] {
-      std::vector<const TexturedHit*> mine;
-      std::vector<Vec3<double>> lo(targets.size(), Vec3<double>(Infinity<double>()));
-      std::vector<Vec3<double>> hi(targets.size(), Vec3<double>(-Infinity<double>()));
-      forEachChunk(next, [&](const TexturedHit& h) {
-        const int k = targetOfHit(h);
-        if (k < 0) return;
-        HitPoint at;
-        if (!HitAt(rays, frame.width, h, at)) return;
-        const Target& target = targets[std::size_t(k)];
-        UvHit hit;
-        if (target.pixels->AtPixel(at.i, at.j, at.p, at.n, hit)) {
-          colour(h, target, at, hit);
-        } else {
-          mine.push_back(&h);
-          lo[std::size_t(k)] = glm::min(lo[std::size_t(k)], at.p);  // a NaN coordinate leaves it
-          hi[std::size_t(k)] = glm::max(hi[std::size_t(k)], at.p);
-        }
-      });
-      const std::lock_guard<std::mutex> lock(mutex);
-      left.insert(left.end(), mine.begin(), mine.end());
-      for (std::size_t k = 0; k < targets.size(); ++k) {
-        leftLo[k] = glm::min(leftLo[k], lo[k]);
-        leftHi[k] = glm::max(leftHi[k], hi[k]);
-      }
-    });
+TexturePass::~TexturePass() = default;
+
+bool TexturePass::Colour(const TexturedHit& h) const {
+  if (!state_) return true;  // nothing is textured
+  const State& s = *state_;
+  const Target* target = s.TargetOf(h);
+  HitPoint at;
+  if (!target || !HitAt(s.rays, s.frame.width, h, at)) return true;
+  UvHit hit;
+  if (!target->pixels->AtPixel(at.i, at.j, at.p, at.n, hit)) return false;
+  s.Shade(h, *target, at, hit);
+  return true;
+}
+
+void TexturePass::Finish(const std::vector<TexturedHit>& left) {
+  if (!state_ || left.empty()) return;
+  State& s = *state_;
+  // The box of their points per target (min and max: the same whatever order they came in).
+  std::vector<Vec3<double>> lo(s.targets.size(), Vec3<double>(Infinity<double>()));
+  std::vector<Vec3<double>> hi(s.targets.size(), Vec3<double>(-Infinity<double>()));
+  for (const TexturedHit& h : left) {
+    const Target* target = s.TargetOf(h);
+    HitPoint at;
+    if (!target || !HitAt(s.rays, s.frame.width, h, at)) continue;
+    const std::size_t k = std::size_t(target - s.targets.data());
+    lo[k] = glm::min(lo[k], at.p);  // a NaN coordinate leaves the box as it is
+    hi[k] = glm::max(hi[k], at.p);
   }
-  if (left.empty()) return;
-  for (std::size_t k = 0; k < targets.size(); ++k)
-    if (leftLo[k].x <= leftHi[k].x) targets[k].BuildNearest(leftLo[k], leftHi[k], parallel);
-  std::atomic<std::size_t> nextLeft{0};
-  OnThreads(std::min<int>(count, int(std::min<std::size_t>(left.size(), 1 << 20))), [&] {
-    for (std::size_t q; (q = nextLeft.fetch_add(64)) < left.size();)
+  const int count = s.ThreadCount(kBuildPieces);
+  const ParallelFor parallel = [count](int pieces, const std::function<void(int)>& work) {
+    std::atomic<int> nextPiece{0};
+    OnThreads(std::min(count, pieces), [&] {
+      for (int k; (k = nextPiece.fetch_add(1)) < pieces;) work(k);
+    });
+  };
+  for (std::size_t k = 0; k < s.targets.size(); ++k)
+    if (lo[k].x <= hi[k].x) s.targets[k].BuildNearest(lo[k], hi[k], parallel);
+  std::atomic<std::size_t> next{0};
+  OnThreads(s.ThreadCount(left.size() / 64 + 1), [&] {
+    for (std::size_t q; (q = next.fetch_add(64)) < left.size();)
       for (std::size_t e = std::min(left.size(), q + 64); q < e; ++q) {
-        const TexturedHit& h = *left[q];
-        const Target& target = targets[std::size_t(targetOfHit(h))];
+        const TexturedHit& h = left[q];
+        const Target* target = s.TargetOf(h);
         HitPoint at;
-        HitAt(rays, frame.width, h, at);  // true: it was true the first time
-        colour(h, target, at, target.nearest ? target.nearest->At(at.p, at.n) : UvHit{});
+        if (!target || !HitAt(s.rays, s.frame.width, h, at)) continue;
+        s.Shade(h, *target, at, target->nearest ? target->nearest->At(at.p, at.n) : UvHit{});
       }
   });
+}
+
+void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
+                 FrameBuffers& frame, int threads, bool uv) {
+  if (scene.textured.empty()) return;
+  const std::size_t pixels =
+      std::size_t(std::max(frame.width, 0)) * std::size_t(std::max(frame.height, 0));
+  for (const TexturedHit& h : hits)
+    if (h.pixel >= pixels)
+      throw ValueError("texture pass: a hit at pixel " + std::to_string(h.pixel) +
+                       " is beyond the frame's " + std::to_string(pixels));
+  TexturePass pass(scene, frame, threads, uv);
+  // Hits a thread takes at a time, the ones the pixels' lookups leave kept per thread.
+  const int chunks = int((hits.size() + kHitsPerChunk - 1) / kHitsPerChunk);
+  std::mutex mutex;
+  std::vector<TexturedHit> left;
+  std::atomic<int> next{0};
+  const int count = std::clamp(threads > 0 ? threads : int(std::thread::hardware_concurrency()),
+                               1, std::max(1, chunks));
+  OnThreads(count, [&] {
+    std::vector<TexturedHit> mine;
+    for (int chunk; (chunk = next.fetch_add(1)) < chunks;) {
+      const std::size_t end = std::min(hits.size(), std::size_t(chunk + 1) * kHitsPerChunk);
+      for (std::size_t h = std::size_t(chunk) * kHitsPerChunk; h < end; ++h)
+        if (!pass.Colour(hits[h])) mine.push_back(hits[h]);
+    }
+    const std::lock_guard<std::mutex> lock(mutex);
+    left.insert(left.end(), mine.begin(), mine.end());
+  });
+  pass.Finish(left);
 }
 
 std::vector<char> TexturedObjects(const SceneData& scene) {

@@ -1,11 +1,12 @@
 #pragma once
-// The texture pass: after the geometry of a frame is rendered, the pixels of textured objects
-// (SceneData::textured) get their (u, v) from the object's advected samples (core/texture_lookup.h)
-// and their colour from the object's texture, and are shaded again with that colour in place of
-// the material's. Runs on the CPU whatever rendered the geometry; every pixel is independent, so
-// the result does not depend on the thread count.
+// The texture pass: the pixels of textured objects (SceneData::textured) get their (u, v) from
+// the object's advected samples (core/texture_lookup.h) and their colour from the object's
+// texture, and are shaded with that colour in place of the material's, as the CPU renderer's
+// tiles render them or after a device rendered the geometry. Runs on the CPU whatever rendered
+// the geometry; every pixel is independent, so the result does not depend on the thread count.
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/scene.h"
@@ -14,8 +15,8 @@
 namespace fm {
 
 // What the geometry left at one pixel of a textured object, as FrameBuffers would hold it: all
-// the texture pass needs of the pixel. RenderFrame gathers these while it renders, so that a
-// textured frame needs no full-frame depth, normal or object buffer.
+// the texture pass needs of the pixel. RenderFrame hands these to the pass while it renders, so
+// that a textured frame needs no full-frame depth, normal or object buffer.
 struct TexturedHit {
   std::uint32_t pixel = 0;  // j · width + i
   int object = -1;          // index in SceneData::objects
@@ -59,5 +60,30 @@ void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads = 0,
 // ApplyTextures does, and ValueError for a hit beyond the frame, before any pixel changes.
 void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
                  FrameBuffers& frame, int threads = 0, bool uv = true);
+
+// The pass as RenderFrame runs it, hit by hit while the tiles render, so that a textured pixel
+// is coloured while its tile is still in the cache: TextureHits is a TexturePass, Colour for
+// every hit and Finish for those it leaves.
+class TexturePass {
+ public:
+  // Checks the scene and `frame` (its rgba) as ApplyTextures does and throws as it does, reads
+  // the images, builds the textured objects' lookups for the frame's pixels, and fills `frame`'s
+  // uv buffer with 0 when `uv`. Nothing to do when the scene has no textured object. `scene` and
+  // `frame` must outlive the pass.
+  TexturePass(const SceneData& scene, FrameBuffers& frame, int threads, bool uv);
+  ~TexturePass();
+  TexturePass(const TexturePass&) = delete;
+  TexturePass& operator=(const TexturePass&) = delete;
+
+  // Colours the pixel of a hit within the frame (from any thread, each pixel at most once);
+  // false where its coordinates need the lookup by nearest triangle, which Finish builds.
+  bool Colour(const TexturedHit& hit) const;
+  // Colours the hits Colour returned false for, in any order.
+  void Finish(const std::vector<TexturedHit>& left);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 }  // namespace fm
