@@ -482,15 +482,10 @@ TEST(UvLookup, QueryBoxBuildAnswersAsAFullOneInsideTheBox) {
   EXPECT_NE(boxed.At({0, 0, -1}, {0, 0, -1}).source, UvSource::Triangle);
 }
 
-// A build handed threads answers as one built alone, whatever order its pieces ran in.
-TEST(UvLookup, ParallelBuildAnswersAsASerialOne) {
-  const TextureMesh mesh = UnitSphere();
-  const Vec3<double> lo(-1.2), hi(1.2);
-  UvLookup serial;
-  serial.Build(mesh, lo, hi);
-  int calls = 0, largest = 0;
-  // The pieces last to first, on three threads taking every third.
-  const ParallelFor backwards = [&](int count, const std::function<void(int)>& work) {
+// A ParallelFor that runs the pieces last to first, on three threads taking every third,
+// counting its calls and the most pieces one asked for.
+ParallelFor Backwards(int& calls, int& largest) {
+  return [&calls, &largest](int count, const std::function<void(int)>& work) {
     ++calls;
     largest = std::max(largest, count);
     std::vector<std::thread> threads;
@@ -500,6 +495,16 @@ TEST(UvLookup, ParallelBuildAnswersAsASerialOne) {
       });
     for (std::thread& t : threads) t.join();
   };
+}
+
+// A build handed threads answers as one built alone, whatever order its pieces ran in.
+TEST(UvLookup, ParallelBuildAnswersAsASerialOne) {
+  const TextureMesh mesh = UnitSphere();
+  const Vec3<double> lo(-1.2), hi(1.2);
+  UvLookup serial;
+  serial.Build(mesh, lo, hi);
+  int calls = 0, largest = 0;
+  const ParallelFor backwards = Backwards(calls, largest);
   UvLookup parallel;
   parallel.Build(mesh, lo, hi, backwards);
   EXPECT_GE(calls, 1);
@@ -693,16 +698,8 @@ TEST(UvLookup, ParallelPixelBuildAnswersAsASerialOne) {
   const CameraView<double> camera = SphereCameras(64, 48)[0];
   UvLookup serial, parallel;
   serial.BuildForPixels(mesh, camera, 0, 0, 64, 48);
-  int largest = 0;
-  const ParallelFor backwards = [&](int count, const std::function<void(int)>& work) {
-    largest = std::max(largest, count);
-    std::vector<std::thread> threads;
-    for (int t = 0; t < 3; ++t)
-      threads.emplace_back([&, t] {
-        for (int k = count - 1 - t; k >= 0; k -= 3) work(k);
-      });
-    for (std::thread& t : threads) t.join();
-  };
+  int calls = 0, largest = 0;
+  const ParallelFor backwards = Backwards(calls, largest);
   parallel.BuildForPixels(mesh, camera, 0, 0, 64, 48, backwards);
   EXPECT_GT(largest, 3);
   int found = 0;
