@@ -45,6 +45,10 @@ class PixelRays {
   Ray<double> RayOf(int i, int j) const {
     Vec3<double> origin, direction;
     Unnormalised(i, j, origin, direction);
+    return Normalised(origin, direction);
+  }
+  // The same from what Unnormalised gave for the pixel.
+  Ray<double> Normalised(Vec3<double> origin, Vec3<double> direction) const {
     return {origin, camera_.orthographic ? direction : glm::normalize(direction)};
   }
 

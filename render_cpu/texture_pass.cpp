@@ -271,7 +271,7 @@ bool HitAt(const PixelRays& rays, int width, const TexturedHit& hit, HitPoint& a
   at.j = int(hit.pixel / std::uint32_t(width));
   at.i = int(hit.pixel - std::uint32_t(at.j) * std::uint32_t(width));
   rays.Unnormalised(at.i, at.j, at.origin, at.direction);
-  at.ray = rays.RayOf(at.i, at.j);
+  at.ray = rays.Normalised(at.origin, at.direction);
   at.p = at.ray.origin + double(hit.depth) * at.ray.direction;
   return true;
 }
