@@ -22,14 +22,20 @@ class PixelRays {
     for (int i = x0; i < x1; ++i) {
       double u, v;
       PixelUv(camera, i, 0, u, v);
-      across_.push_back((u * scale) * camera.right);
+      acrossScale_.push_back(u * scale);
+      across_.push_back(acrossScale_.back() * camera.right);
     }
     for (int j = y0; j < y1; ++j) {
       double u, v;
       PixelUv(camera, 0, j, u, v);
-      down_.push_back((v * scale) * camera.up);
+      downScale_.push_back(v * scale);
+      down_.push_back(downScale_.back() * camera.up);
     }
   }
+
+  // The column's and the row's terms are these multiples of the camera's right and up.
+  double AcrossScale(int i) const { return acrossScale_[std::size_t(i - x0_)]; }
+  double DownScale(int j) const { return downScale_[std::size_t(j - y0_)]; }
 
   // Pixel (i, j)'s ray before it is normalised: from `origin` along `direction`, which is
   // CameraDirection on a perspective camera (from its position), the camera's forward on an
@@ -55,6 +61,7 @@ class PixelRays {
  private:
   CameraView<double> camera_{};
   int x0_ = 0, y0_ = 0;
+  std::vector<double> acrossScale_, downScale_;
   std::vector<Vec3<double>> across_, down_;
 };
 

@@ -619,8 +619,14 @@ void UvLookup::Rasterise(const ParallelFor& parallel) {
       const int j0 = std::max(r.lo[1], top), j1 = std::min(r.hi[1], bottom);
       const Triangle& tri = triangles_[std::size_t(t)];
       const PixelEdges& e = pixelTriangles_[std::size_t(t)].edges;
+      // The ray's parameter at the plane, dot(a − origin, N) / dot(direction, N), from the
+      // pixel's terms along the camera's axes: per row, then a product per pixel.
+      const double alongRight = glm::dot(camera_.right, tri.normal);
+      const double alongUp = glm::dot(camera_.up, tri.normal);
+      const double alongForward = glm::dot(camera_.forward, tri.normal);
       const double toPlane = glm::dot(tri.a - camera_.position, tri.normal);
       for (int j = j0; j <= j1; ++j) {
+        const double rowTerm = rays_.DownScale(j) * alongUp;
         // The row's span within a pixel of where the edges cross it (the test below decides).
         double first = r.lo[0], last = r.hi[0];
         for (int k = 0; k < 3; ++k) {
@@ -635,12 +641,9 @@ void UvLookup::Rasterise(const ParallelFor& parallel) {
                               (e.di[1] * i + e.dj[1] * j + e.at[1] >= 0.0) &
                               (e.di[2] * i + e.dj[2] * j + e.at[2] >= 0.0);
           if (!inside) continue;
-          Vec3<double> origin, direction;
-          rays_.Unnormalised(i, j, origin, direction);
-          // Where the ray meets the plane (a perspective camera's origin is its position).
-          const double s =
-              (camera_.orthographic ? glm::dot(tri.a - origin, tri.normal) : toPlane) /
-              glm::dot(direction, tri.normal);
+          const double columnTerm = rays_.AcrossScale(i) * alongRight;
+          const double s = camera_.orthographic ? (toPlane - rowTerm - columnTerm) / alongForward
+                                                : toPlane / (alongForward + rowTerm + columnTerm);
           if (!(s > 0.0) || !IsFinite(s)) continue;
           const std::size_t k = std::size_t(j - y0) * std::size_t(width) + std::size_t(i - x0);
           if (s < pixelDepth_[k] || (s == pixelDepth_[k] && pixelTriangle_[k] > t)) {

@@ -125,8 +125,10 @@ void RenderRect(const SceneView<T>& scene, const TraceSettings& trace, int width
       TexturedHit hit;
       if (sink.pass && px.object >= 0 && px.object < int(sink.textured->size()) &&
           (*sink.textured)[std::size_t(px.object)]) {
-        hit = {std::uint32_t(idx), px.object, float(px.depth),
-               {float(px.normal.x), float(px.normal.y), float(px.normal.z)}};
+        hit.pixel = std::uint32_t(idx);
+        hit.object = px.object;
+        hit.depth = float(px.depth);
+        for (int c = 0; c < 3; ++c) hit.normal[c] = float(px.normal[c]);
         // The pass shades the pixel with its texture's colour: shading it here would be lost.
         textured = Colourable(hit);
       }

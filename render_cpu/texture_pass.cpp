@@ -20,9 +20,9 @@
 #include "core/camera.h"
 #include "core/color.h"
 #include "core/error.h"
-#include "core/shading.h"
 #include "core/mip_texture.h"
 #include "core/pixel_rays.h"
+#include "core/shading.h"
 #include "core/texture_lookup.h"
 
 namespace fm {
@@ -317,11 +317,12 @@ struct TexturePass::State {
   PixelRays rays;
   Vec3<double> across, down;  // PixelSteps
 
-  State(const SceneData& s, FrameBuffers& f, bool u, int t) : scene(s), frame(f), uv(u), threads(t) {}
+  State(const SceneData& s, FrameBuffers& f, bool u, int t)
+      : scene(s), frame(f), uv(u), threads(t) {}
 
   const Target* TargetOf(const TexturedHit& h) const {
-    const int k = h.object >= 0 && h.object < int(targetOf.size()) ? targetOf[std::size_t(h.object)]
-                                                                   : -1;
+    const int k =
+        h.object >= 0 && h.object < int(targetOf.size()) ? targetOf[std::size_t(h.object)] : -1;
     return k < 0 ? nullptr : &targets[std::size_t(k)];
   }
 
@@ -343,9 +344,8 @@ struct TexturePass::State {
              const UvHit& hit) const {
     MaterialView<double> material = target.material;
     material.color = TextureColour(target, at, hit);
-    const Vec3<double> c = ShadeBlinnPhong(material, scene.lights.data(),
-                                           int(scene.lights.size()), at.p, at.n,
-                                           -at.ray.direction);
+    const Vec3<double> c = ShadeBlinnPhong(material, scene.lights.data(), int(scene.lights.size()),
+                                           at.p, at.n, -at.ray.direction);
     float* rgba = &frame.rgba[std::size_t(h.pixel) * 4];
     rgba[0] = float(c.x);
     rgba[1] = float(c.y);
@@ -357,9 +357,10 @@ struct TexturePass::State {
     }
   }
 
+  // Threads for `work` pieces: as RenderSettings::threads, at most one a piece.
   int ThreadCount(std::size_t work) const {
     const int count = threads > 0 ? threads : int(std::thread::hardware_concurrency());
-    return int(std::clamp<std::size_t>(std::size_t(std::max(count, 1)), 1, std::max<std::size_t>(work, 1)));
+    return int(std::min(std::size_t(std::max(count, 1)), std::max<std::size_t>(work, 1)));
   }
 };
 
@@ -417,7 +418,8 @@ TexturePass::TexturePass(const SceneData& scene, FrameBuffers& frame, int thread
       for (int k; (k = nextPiece.fetch_add(1)) < pieces;) work(k);
     });
   };
-  for (Target& target : targets) target.Build(scene.camera, 0, 0, frame.width, frame.height, parallel);
+  for (Target& target : targets)
+    target.Build(scene.camera, 0, 0, frame.width, frame.height, parallel);
   state->rays = PixelRays(scene.camera, 0, 0, frame.width, frame.height);
   PixelSteps(scene.camera, state->across, state->down);
   state_ = std::move(state);
@@ -473,8 +475,8 @@ void TexturePass::Finish(const std::vector<TexturedHit>& left) {
   });
 }
 
-void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
-                 FrameBuffers& frame, int threads, bool uv) {
+void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits, FrameBuffers& frame,
+                 int threads, bool uv) {
   if (scene.textured.empty()) return;
   const std::size_t pixels =
       std::size_t(std::max(frame.width, 0)) * std::size_t(std::max(frame.height, 0));
@@ -488,8 +490,8 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
   std::mutex mutex;
   std::vector<TexturedHit> left;
   std::atomic<int> next{0};
-  const int count = std::clamp(threads > 0 ? threads : int(std::thread::hardware_concurrency()),
-                               1, std::max(1, chunks));
+  const int count = std::clamp(threads > 0 ? threads : int(std::thread::hardware_concurrency()), 1,
+                               std::max(1, chunks));
   OnThreads(count, [&] {
     std::vector<TexturedHit> mine;
     for (int chunk; (chunk = next.fetch_add(1)) < chunks;) {

@@ -621,8 +621,7 @@ TEST(UvLookup, PixelOffItsTriangleTakesTheNearestOfItsNeighbours) {
   lookup.BuildForPixels(mesh, camera, 0, 0, camera.width, camera.height);
   auto nearestOf = [&](int k, Vec3<double> p, Vec3<double>& w) {
     const auto& t = mesh.triangles[std::size_t(k)];
-    const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]],
-                       c = mesh.positions[t[2]];
+    const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
     // Sampled finely: the nearest of a 200-step barycentric grid, within its spacing of exact.
     double best = Infinity<double>();
     for (int x = 0; x <= 200; ++x)
