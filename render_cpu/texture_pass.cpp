@@ -32,9 +32,6 @@ namespace {
 // tiles.
 constexpr std::size_t kHitsPerChunk = 2048;
 
-// Pieces a lookup's build is split into: a few per thread.
-constexpr int kBuildPieces = 32;
-
 // How a file's stored values map to linear RGB, decided once per texture from its header.
 struct Decoding {
   enum class Kind { Linear, Srgb, Gamma } kind = Kind::Linear;
@@ -357,6 +354,17 @@ struct TexturePass::State {
     }
   }
 
+  // The pass's threads, lent to a lookup's build.
+  ParallelFor Parallel() const {
+    const int count = threads > 0 ? threads : int(std::thread::hardware_concurrency());
+    return [count](int pieces, const std::function<void(int)>& work) {
+      std::atomic<int> nextPiece{0};
+      OnThreads(std::clamp(pieces, 1, std::max(count, 1)), [&] {
+        for (int k; (k = nextPiece.fetch_add(1)) < pieces;) work(k);
+      });
+    };
+  }
+
   // Threads for `work` pieces: as RenderSettings::threads, at most one a piece.
   int ThreadCount(std::size_t work) const {
     const int count = threads > 0 ? threads : int(std::thread::hardware_concurrency());
@@ -411,13 +419,7 @@ TexturePass::TexturePass(const SceneData& scene, FrameBuffers& frame, int thread
 
   // A lookup for each textured object over the frame's pixels (it keeps those its triangles
   // cover), one object after another, each built on all the threads.
-  const int count = state->ThreadCount(kBuildPieces);
-  const ParallelFor parallel = [count](int pieces, const std::function<void(int)>& work) {
-    std::atomic<int> nextPiece{0};
-    OnThreads(std::min(count, pieces), [&] {
-      for (int k; (k = nextPiece.fetch_add(1)) < pieces;) work(k);
-    });
-  };
+  const ParallelFor parallel = state->Parallel();
   for (Target& target : targets)
     target.Build(scene.camera, 0, 0, frame.width, frame.height, parallel);
   state->rays = PixelRays(scene.camera, 0, 0, frame.width, frame.height);
@@ -453,13 +455,7 @@ void TexturePass::Finish(const std::vector<TexturedHit>& left) {
     lo[k] = glm::min(lo[k], at.p);  // a NaN coordinate leaves the box as it is
     hi[k] = glm::max(hi[k], at.p);
   }
-  const int count = s.ThreadCount(kBuildPieces);
-  const ParallelFor parallel = [count](int pieces, const std::function<void(int)>& work) {
-    std::atomic<int> nextPiece{0};
-    OnThreads(std::min(count, pieces), [&] {
-      for (int k; (k = nextPiece.fetch_add(1)) < pieces;) work(k);
-    });
-  };
+  const ParallelFor parallel = s.Parallel();
   for (std::size_t k = 0; k < s.targets.size(); ++k)
     if (lo[k].x <= hi[k].x) s.targets[k].BuildNearest(lo[k], hi[k], parallel);
   std::atomic<std::size_t> next{0};
