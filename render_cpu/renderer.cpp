@@ -107,7 +107,6 @@ PixelRect TileRect(const Tiling& tiling, int tile) {
 // The texture pass a worker hands the pixels of textured objects to (TexturedHit) as it renders
 // them, when the scene has any, and where it keeps those the pass leaves for its end.
 struct HitSink {
-  const std::vector<char>* textured = nullptr;  // per scene object: whether it is textured
   const TexturePass* pass = nullptr;
   std::vector<TexturedHit>* left = nullptr;
 };
@@ -123,8 +122,7 @@ void RenderRect(const SceneView<T>& scene, const TraceSettings& trace, int width
       const std::size_t idx = std::size_t(j) * std::size_t(width) + std::size_t(i);
       bool textured = false;
       TexturedHit hit;
-      if (sink.pass && px.object >= 0 && px.object < int(sink.textured->size()) &&
-          (*sink.textured)[std::size_t(px.object)]) {
+      if (sink.pass && sink.pass->Textures(px.object)) {
         hit.pixel = std::uint32_t(idx);
         hit.object = px.object;
         hit.depth = float(px.depth);
@@ -182,8 +180,8 @@ std::uint64_t RenderPrunedTile(CellScene<T>& cells, const TraceSettings& trace, 
 
 template <class T>
 void RenderAll(const SceneData& scene, const RenderSettings& settings, const Tiling& tiling,
-               const RenderControl& control, const std::vector<char>& textured,
-               const TexturePass* pass, std::vector<TexturedHit>& left, FrameBuffers& out) {
+               const RenderControl& control, const TexturePass* pass,
+               std::vector<TexturedHit>& left, FrameBuffers& out) {
   const FlatScene<T> flat(scene);
   const SceneView<T>& view = flat.View();
   std::atomic<int> next{0};
@@ -194,7 +192,7 @@ void RenderAll(const SceneData& scene, const RenderSettings& settings, const Til
   auto worker = [&] {
     CellScene<T> cells(flat);
     std::vector<TexturedHit> workerLeft;  // in no particular order: each pixel is independent
-    const HitSink sink{&textured, pass, &workerLeft};
+    const HitSink sink{pass, &workerLeft};
     auto keepLeft = [&] {
       const std::lock_guard<std::mutex> lock(leftMutex);
       left.insert(left.end(), workerLeft.begin(), workerLeft.end());
@@ -271,9 +269,8 @@ FrameBuffers RenderFrame(const SceneData& sceneIn, const RenderSettings& setting
   if (settings.object) out.object.assign(pixels, -1);
   // The texture pass gets the pixels of textured objects as the tiles render them, and at the
   // end those it could not colour then.
-  const std::vector<char> textured = TexturedObjects(scene);
   std::unique_ptr<TexturePass> pass;
-  if (!textured.empty())
+  if (!scene.textured.empty())
     pass = std::make_unique<TexturePass>(scene, out, settings.threads, settings.uv);
   std::vector<TexturedHit> left;
 
@@ -281,9 +278,9 @@ FrameBuffers RenderFrame(const SceneData& sceneIn, const RenderSettings& setting
   const Tiling tiling{scene.width, scene.height, tile, (scene.width + tile - 1) / tile,
                       (scene.height + tile - 1) / tile};
   if (settings.precision == Precision::Float)
-    RenderAll<float>(scene, settings, tiling, control, textured, pass.get(), left, out);
+    RenderAll<float>(scene, settings, tiling, control, pass.get(), left, out);
   else
-    RenderAll<double>(scene, settings, tiling, control, textured, pass.get(), left, out);
+    RenderAll<double>(scene, settings, tiling, control, pass.get(), left, out);
   if (pass) pass->Finish(left);
   pass.reset();
   return out;

@@ -429,6 +429,11 @@ TexturePass::TexturePass(const SceneData& scene, FrameBuffers& frame, int thread
 
 TexturePass::~TexturePass() = default;
 
+bool TexturePass::Textures(int object) const {
+  return state_ && object >= 0 && object < int(state_->targetOf.size()) &&
+         state_->targetOf[std::size_t(object)] >= 0;
+}
+
 bool TexturePass::Colour(const TexturedHit& h) const {
   if (!state_) return true;  // nothing is textured
   const State& s = *state_;

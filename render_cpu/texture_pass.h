@@ -75,6 +75,8 @@ class TexturePass {
   TexturePass(const TexturePass&) = delete;
   TexturePass& operator=(const TexturePass&) = delete;
 
+  // Whether scene object `object` is textured (false for any index beyond the scene's).
+  bool Textures(int object) const;
   // Colours the pixel of a hit within the frame (from any thread, each pixel at most once);
   // false where its coordinates need the lookup by nearest triangle, which Finish builds.
   bool Colour(const TexturedHit& hit) const;

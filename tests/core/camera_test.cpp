@@ -1,4 +1,5 @@
 #include "core/camera.h"
+#include "core/pixel_rays.h"
 
 #include <gtest/gtest.h>
 
@@ -89,6 +90,36 @@ TEST(Camera, ProjectToPixelInvertsCameraRay) {
   const CameraView<double> cam = MakeCamera({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, false, 40, 2, 64, 48);
   double i, j;
   EXPECT_FALSE(ProjectToPixel(cam, {0, 0, 6}, i, j));  // behind the camera
+}
+
+// PixelRays' tables give CameraRay's and CameraDirection's bits at every pixel of their rectangle.
+TEST(Camera, PixelRaysAreCameraRaysBitForBit) {
+  const CameraView<double> cameras[2] = {
+      MakeCamera({0.3, -2.7, 1.1}, {0.1, 0.2, 0}, {0, 0, 1}, false, 37.0, 0.0, 61, 43),
+      MakeCamera({2.5, 1.0, -0.7}, {0, 0, 0}, {0, 1, 0}, true, 0.0, 3.3, 61, 43)};
+  for (const CameraView<double>& cam : cameras) {
+    const PixelRays rays(cam, 5, 3, 50, 40);
+    for (int j = 3; j < 40; ++j)
+      for (int i = 5; i < 50; ++i) {
+        const Ray<double> expected = CameraRay(cam, i, j);
+        const Ray<double> r = rays.RayOf(i, j);
+        ASSERT_EQ(r.origin, expected.origin) << i << ", " << j;
+        ASSERT_EQ(r.direction, expected.direction) << i << ", " << j;
+        Vec3<double> origin, direction;
+        rays.Unnormalised(i, j, origin, direction);
+        if (cam.orthographic) {
+          EXPECT_EQ(direction, cam.forward);
+        } else {
+          EXPECT_EQ(direction, CameraDirection(cam, i, j));
+        }
+        // The scales are the pixel's image coordinates times tan(fov/2), or the half height.
+        double u, v;
+        PixelUv(cam, i, j, u, v);
+        const double scale = cam.orthographic ? cam.halfHeight : cam.tanHalfFovY;
+        EXPECT_EQ(rays.AcrossScale(i), u * scale);
+        EXPECT_EQ(rays.DownScale(j), v * scale);
+      }
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Advected textures as a rendered frame sees them: after a 4× stretch every textured pixel still
-// finds an intact triangle of the sample mesh (no holes), and where two blobs have merged each
+// finds an intact triangle of the sample mesh (no holes), by nearest triangle and by its ray, and
+// where two blobs have merged each
 // pixel's coordinates are those its own chart alone gives (no smear across charts).
 #include <gtest/gtest.h>
 
@@ -18,6 +19,7 @@ namespace {
 
 struct Hit {
   Vec3<double> p, n;
+  int i, j;  // the pixel
 };
 
 // The surface points and normals of the frame's pixels on object 0.
@@ -30,7 +32,7 @@ std::vector<Hit> HitsOfObject0(const SceneData& scene, const FrameBuffers& f) {
       const Ray<double> ray = CameraRay(scene.camera, i, j);
       const float* n = &f.normal[idx * 3];
       hits.push_back({ray.origin + double(f.depth[idx]) * ray.direction,
-                      glm::normalize(Vec3<double>(n[0], n[1], n[2]))});
+                      glm::normalize(Vec3<double>(n[0], n[1], n[2])), i, j});
     }
   }
   return hits;
@@ -74,6 +76,15 @@ timeline:
   for (const Hit& h : hits)
     if (lookup.At(h.p, h.n).source != UvSource::Triangle) ++holes;
   EXPECT_EQ(holes, 0) << "of " << hits.size() << " textured pixels";
+  // And the pixel lookup the texture pass asks first places every pixel on a triangle.
+  UvLookup pixels;
+  pixels.BuildForPixels(mesh, scene.camera, 0, 0, f.width, f.height);
+  int unplaced = 0;
+  for (const Hit& h : hits) {
+    UvHit hit;
+    if (!pixels.AtPixel(h.i, h.j, h.p, h.n, hit) || hit.source != UvSource::Triangle) ++unplaced;
+  }
+  EXPECT_EQ(unplaced, 0) << "of " << hits.size() << " textured pixels";
 }
 
 // The samples of one chart of `mesh`, with the triangles among them.
