@@ -1,8 +1,11 @@
 #include "core/mip_texture.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <numbers>
 #include <utility>
 
 namespace fm {
@@ -11,22 +14,25 @@ MipTexture::MipTexture(int width, int height, std::vector<float> rgb) {
   if (width <= 0 || height <= 0 ||
       rgb.size() != 3 * std::size_t(width) * std::size_t(height))
     return;
-  levels_.push_back({width, height, std::move(rgb)});
+  Level first{width, height, std::vector<float>(4 * std::size_t(width) * std::size_t(height))};
+  for (std::size_t k = 0; k < rgb.size() / 3; ++k)
+    for (int c = 0; c < 3; ++c) first.rgba[4 * k + std::size_t(c)] = rgb[3 * k + std::size_t(c)];
+  levels_.push_back(std::move(first));
   while (levels_.back().width > 1 || levels_.back().height > 1) {
     const Level& below = levels_.back();
     Level up;
     up.width = (below.width + 1) / 2;
     up.height = (below.height + 1) / 2;
-    up.rgb.resize(3 * std::size_t(up.width) * std::size_t(up.height));
+    up.rgba.resize(4 * std::size_t(up.width) * std::size_t(up.height));
     for (int y = 0; y < up.height; ++y)
       for (int x = 0; x < up.width; ++x) {
         const int x0 = 2 * x, x1 = std::min(2 * x + 1, below.width - 1);
         const int y0 = 2 * y, y1 = std::min(2 * y + 1, below.height - 1);
         for (int c = 0; c < 3; ++c) {
           auto at = [&](int tx, int ty) {
-            return double(below.rgb[(std::size_t(ty) * std::size_t(below.width) + tx) * 3 + c]);
+            return double(below.rgba[(std::size_t(ty) * std::size_t(below.width) + tx) * 4 + c]);
           };
-          up.rgb[(std::size_t(y) * std::size_t(up.width) + x) * 3 + c] =
+          up.rgba[(std::size_t(y) * std::size_t(up.width) + x) * 4 + c] =
               float(0.25 * ((at(x0, y0) + at(x1, y0)) + (at(x0, y1) + at(x1, y1))));
         }
       }
@@ -36,7 +42,7 @@ MipTexture::MipTexture(int width, int height, std::vector<float> rgb) {
 
 Vec3<double> MipTexture::Texel(int level, int x, int y) const {
   const Level& l = levels_[std::size_t(level)];
-  const float* v = &l.rgb[(std::size_t(y) * std::size_t(l.width) + std::size_t(x)) * 3];
+  const float* v = &l.rgba[(std::size_t(y) * std::size_t(l.width) + std::size_t(x)) * 4];
   return {v[0], v[1], v[2]};
 }
 
@@ -71,21 +77,51 @@ inline Span SpanOf(double c, int size, TextureWrap wrap) {
   return {first, second, x - double(lower)};
 }
 
-}  // namespace
+// A texel's four channels, filtered together.
+struct Rgba {
+  float c[4];
+};
 
-inline Vec3<double> MipTexture::Bilinear(const Level& level, double s, double t, TextureWrap sWrap,
-                                         TextureWrap tWrap) const {
-  const Span x = SpanOf(s, level.width, sWrap), y = SpanOf(t, level.height, tWrap);
-  const float* rows[2] = {&level.rgb[std::size_t(y.first) * std::size_t(level.width) * 3],
-                          &level.rgb[std::size_t(y.second) * std::size_t(level.width) * 3]};
-  auto at = [&](int tx, int row) {
-    const float* v = rows[row] + std::size_t(tx) * 3;
-    return Vec3<double>(v[0], v[1], v[2]);
-  };
-  const Vec3<double> top = at(x.first, 0) + x.weight * (at(x.second, 0) - at(x.first, 0));
-  const Vec3<double> bottom = at(x.first, 1) + x.weight * (at(x.second, 1) - at(x.first, 1));
-  return top + y.weight * (bottom - top);
+// a + w·(b − a), channel by channel.
+inline Rgba Lerp(const Rgba& a, const Rgba& b, float w) {
+  Rgba out;
+  for (int c = 0; c < 4; ++c) out.c[c] = a.c[c] + w * (b.c[c] - a.c[c]);
+  return out;
 }
+
+inline Rgba Load(const float* texel) {
+  Rgba out;
+  for (int c = 0; c < 4; ++c) out.c[c] = texel[c];
+  return out;
+}
+
+// A finite x > 1 as 2^level · m with m in [1, 2), and log2 m from the series
+// 2/ln 2 · (z + z³/3 + … + z¹¹/11), z = (m − 1)/(m + 1) < 1/3: short of log2 m by less than
+// 2/ln 2 · z¹³/13 / (1 − z²) < 1e-7, so in [0, 1).
+void Log2Parts(double x, int& level, double& fraction) {
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  level = int((bits >> 52) & 0x7ff) - 1023;
+  const double m = std::bit_cast<double>((bits & 0x000fffffffffffffull) | 0x3ff0000000000000ull);
+  const double z = (m - 1.0) / (m + 1.0), z2 = z * z;
+  const double series =
+      1.0 + z2 * (1.0 / 3 + z2 * (1.0 / 5 + z2 * (1.0 / 7 + z2 * (1.0 / 9 + z2 * (1.0 / 11)))));
+  fraction = 2.0 / std::numbers::ln2 * z * series;
+}
+
+// Bilinear at (s, t), both already wrapped into [0, 1], on a level of width × height texels
+// (4 channels each, row by row).
+inline Rgba Bilinear(int width, int height, const float* rgba, double s, double t,
+                     TextureWrap sWrap, TextureWrap tWrap) {
+  const Span x = SpanOf(s, width, sWrap), y = SpanOf(t, height, tWrap);
+  const std::size_t row = 4 * std::size_t(width);
+  const float* rows[2] = {rgba + std::size_t(y.first) * row, rgba + std::size_t(y.second) * row};
+  const float across = float(x.weight);
+  const Rgba top = Lerp(Load(rows[0] + 4 * x.first), Load(rows[0] + 4 * x.second), across);
+  const Rgba bottom = Lerp(Load(rows[1] + 4 * x.first), Load(rows[1] + 4 * x.second), across);
+  return Lerp(top, bottom, float(y.weight));
+}
+
+}  // namespace
 
 Vec3<double> MipTexture::Sample(double s, double t, double dsdx, double dtdx, double dsdy,
                                 double dtdy, TextureWrap sWrap, TextureWrap tWrap) const {
@@ -94,15 +130,27 @@ Vec3<double> MipTexture::Sample(double s, double t, double dsdx, double dtdx, do
   const double sw = Wrapped(s, sWrap), tw = Wrapped(t, tWrap);
   const double rho = Max(Max(std::fabs(dsdx), std::fabs(dsdy)) * levels_[0].width,
                          Max(std::fabs(dtdx), std::fabs(dtdy)) * levels_[0].height);
-  if (!(rho > 1.0) || !IsFinite(rho)) return Bilinear(levels_[0], sw, tw, sWrap, tWrap);
-  const double lambda = std::log2(rho);
-  const double lower = std::floor(lambda);
   const int last = int(levels_.size()) - 1;
-  if (lower >= double(last)) return Bilinear(levels_[std::size_t(last)], sw, tw, sWrap, tWrap);
-  const int level = int(lower);
-  const Vec3<double> fine = Bilinear(levels_[std::size_t(level)], sw, tw, sWrap, tWrap);
-  const Vec3<double> coarse = Bilinear(levels_[std::size_t(level) + 1], sw, tw, sWrap, tWrap);
-  return fine + (lambda - lower) * (coarse - fine);
+  auto bilinear = [&](int level) {
+    const Level& l = levels_[std::size_t(level)];
+    return Bilinear(l.width, l.height, l.rgba.data(), sw, tw, sWrap, tWrap);
+  };
+  Rgba colour;
+  if (!(rho > 1.0) || !IsFinite(rho)) {
+    colour = bilinear(0);
+  } else {
+    int level;
+    double fraction;
+    Log2Parts(rho, level, fraction);
+    if (level >= last) {
+      colour = bilinear(last);
+    } else {
+      const Rgba fine = bilinear(level);
+      const Rgba coarse = bilinear(level + 1);
+      colour = Lerp(fine, coarse, float(fraction));
+    }
+  }
+  return {colour.c[0], colour.c[1], colour.c[2]};
 }
 
 }  // namespace fm

@@ -2,8 +2,9 @@
 // A filtered image texture: linear RGB texels and their MIP pyramid, sampled trilinearly with
 // the level chosen from the pixel's footprint in texture space (as a trilinear MIP lookup does,
 // conservatively: the footprint's larger extent sets the level, so minified texels blur rather
-// than alias). Filtering happens on linear values, after decoding. Host code; built once per
-// image, then sampled from any number of threads without allocating.
+// than alias). Filtering happens on linear values, after decoding, in float (the texels' own
+// precision), four channels at a time. Host code; built once per image, then sampled from any
+// number of threads without allocating.
 #include <vector>
 
 #include "fm_base.h"
@@ -31,19 +32,18 @@ class MipTexture {
   // neighbours across and down lie at (s, t) + (dsdx, dtdx) and + (dsdy, dtdy). The footprint in
   // texels of the first level, ρ = max(|dsdx|, |dsdy|)·width and max(|dtdx|, |dtdy|)·height,
   // whichever is larger, picks the levels: bilinear on the first where ρ ≤ 1, else bilinear on
-  // levels ⌊log2 ρ⌋ and the next, blended by the fraction (the last level alone beyond it). A
-  // non-finite footprint counts as none. Black where s or t is not finite.
+  // levels ⌊log2 ρ⌋ and the next, blended by the fraction (the last level alone beyond it). The
+  // fraction is log2 ρ's to within 1e-7, from ρ's exponent and a series in its mantissa:
+  // arithmetic alone, so the same bits on every platform. A non-finite footprint counts as none.
+  // Black where s or t is not finite.
   Vec3<double> Sample(double s, double t, double dsdx, double dtdx, double dsdy, double dtdy,
                       TextureWrap sWrap, TextureWrap tWrap) const;
 
  private:
   struct Level {
     int width = 0, height = 0;
-    std::vector<float> rgb;  // 3 per texel, row by row
+    std::vector<float> rgba;  // 4 per texel, row by row: r, g, b and 0
   };
-  // Bilinear at (s, t), both already wrapped into [0, 1].
-  Vec3<double> Bilinear(const Level& level, double s, double t, TextureWrap sWrap,
-                        TextureWrap tWrap) const;
 
   std::vector<Level> levels_;
 };

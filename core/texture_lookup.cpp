@@ -675,7 +675,7 @@ bool UvLookup::AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit)
     const Vec3<double> ap = q - tri.a, d = q - p;
     if (glm::dot(d, d) < pixelNear_ * pixelNear_) {
       const double ly = glm::dot(ap, tri.g1), lz = glm::dot(ap, tri.g2);
-      hit = FromTriangle(own, {1.0 - ly - lz, ly, lz});
+      FromTriangle(own, {1.0 - ly - lz, ly, lz}, hit);
       return true;
     }
   }
@@ -706,7 +706,7 @@ bool UvLookup::AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit)
       }
     }
   if (nearest < 0) return false;
-  hit = FromTriangle(nearest, barycentric);
+  FromTriangle(nearest, barycentric, hit);
   return true;
 }
 
@@ -875,17 +875,20 @@ UvHit UvLookup::At(Vec3<double> p, Vec3<double> n) const {
         const CellRange cells = vertexGrid_.Cells(p - grow, p + grow, kSplit);
         t = cells.Empty() ? -1 : NearestTriangle(cells, probe, limit, w);
       }
-      if (t >= 0) return FromTriangle(t, w);
+      if (t >= 0) {
+        UvHit hit;
+        FromTriangle(t, w, hit);
+        return hit;
+      }
       if (limit >= reach_) break;
     }
   }
   return FromSamples(p, n);
 }
 
-UvHit UvLookup::FromTriangle(int t, Vec3<double> w) const {
+void UvLookup::FromTriangle(int t, Vec3<double> w, UvHit& hit) const {
   const Triangle& tri = triangles_[std::size_t(t)];
   const TriangleUv& c = triangleUvs_[std::size_t(t)];
-  UvHit hit;
   hit.found = true;
   hit.source = UvSource::Triangle;
   hit.chart = c.chart;
@@ -894,7 +897,6 @@ UvHit UvLookup::FromTriangle(int t, Vec3<double> w) const {
   // The linear function with values 0, d1, d2 at a, b, c has gradient d1 g1 + d2 g2.
   hit.dUdP = c.db.x * tri.g1 + c.dc.x * tri.g2;
   hit.dVdP = c.db.y * tri.g1 + c.dc.y * tri.g2;
-  return hit;
 }
 
 UvHit UvLookup::FromSamples(Vec3<double> p, Vec3<double> n) const {

@@ -234,7 +234,8 @@ class UvLookup {
   // The same for the cells CellOf(probe.p, kSplit) and limit near_, the first and nearly always
   // the last search of At.
   int NearestInOwnCell(const Probe& probe, Vec3<double>& barycentric) const;
-  UvHit FromTriangle(int t, Vec3<double> barycentric) const;
+  // Sets every field of `hit` (written in place: a returned UvHit would be copied over it).
+  void FromTriangle(int t, Vec3<double> barycentric, UvHit& hit) const;
   UvHit FromSamples(Vec3<double> p, Vec3<double> n) const;
   UvHit FromNearest(Vec3<double> p) const;
 

@@ -251,13 +251,12 @@ void Footprint(const CameraView<double>& camera, Vec3<double> across, Vec3<doubl
   }
 }
 
-// What the pass works from at a hit: its pixel, the pixel's ray (unnormalised as
-// PixelRays::Unnormalised gives it, and CameraRay's), and the surface point and unit normal the
-// geometry left there.
+// What the pass works from at a hit: its pixel, the pixel's ray (from `origin` along `direction`
+// unnormalised as PixelRays::Unnormalised gives it, and along `unit` as CameraRay gives it from
+// the same origin), and the surface point and unit normal the geometry left there.
 struct HitPoint {
   int i, j;
-  Vec3<double> origin, direction;
-  Ray<double> ray;
+  Vec3<double> origin, direction, unit;
   Vec3<double> p, n;
 };
 
@@ -268,8 +267,8 @@ bool HitAt(const PixelRays& rays, int width, const TexturedHit& hit, HitPoint& a
   at.j = int(hit.pixel / std::uint32_t(width));
   at.i = int(hit.pixel - std::uint32_t(at.j) * std::uint32_t(width));
   rays.Unnormalised(at.i, at.j, at.origin, at.direction);
-  at.ray = rays.Normalised(at.origin, at.direction);
-  at.p = at.ray.origin + double(hit.depth) * at.ray.direction;
+  at.unit = rays.Normalised(at.origin, at.direction).direction;
+  at.p = at.origin + double(hit.depth) * at.unit;
   return true;
 }
 
@@ -342,7 +341,7 @@ struct TexturePass::State {
     MaterialView<double> material = target.material;
     material.color = TextureColour(target, at, hit);
     const Vec3<double> c = ShadeBlinnPhong(material, scene.lights.data(), int(scene.lights.size()),
-                                           at.p, at.n, -at.ray.direction);
+                                           at.p, at.n, -at.unit);
     float* rgba = &frame.rgba[std::size_t(h.pixel) * 4];
     rgba[0] = float(c.x);
     rgba[1] = float(c.y);

@@ -101,6 +101,30 @@ TEST(MipTexture, FootprintPicksTheLevelByItsLargerExtentInTexels) {
               {1333.5, 77.5, 31.5 * 7.5}, 1e-3);
 }
 
+TEST(MipTexture, LevelsBlendByLog2OfTheFootprint) {
+  // Texel (x, y) = (x², y², x·y) on 64 × 16, as above. A footprint of exactly 2^k texels reads
+  // level k alone; between two powers of two the blend of those two reads takes the fraction
+  // log2 ρ − k (checked against std::log2), over many footprints and both near the powers.
+  std::vector<float> rgb;
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 64; ++x) rgb.insert(rgb.end(), {float(x * x), float(y * y), float(x * y)});
+  const MipTexture t(64, 16, rgb);
+  const double s = 0.3712, u = 0.6093;
+  auto at = [&](double rho) { return t.Sample(s, u, rho / 64, 0, 0, 0, kClamp, kClamp); };
+  for (int k = 0; k < 6; ++k) {
+    const Vec3<double> fine = at(std::exp2(k)), coarse = at(std::exp2(k + 1));
+    ASSERT_GT(glm::length(coarse - fine), 1.0) << "levels " << k << " and " << k + 1;
+    for (const double f : {1e-9, 1e-3, 0.01, 0.125, 0.3, 0.5, 0.77, 0.99, 0.999999}) {
+      const double rho = std::exp2(k + f), fraction = std::log2(rho) - k;
+      const Vec3<double> want = fine + fraction * (coarse - fine);
+      // The blend's own error (1e-7 of the difference) and float filtering's (a few units in
+      // the last place of values up to 64²).
+      const double tolerance = 1e-7 * glm::length(coarse - fine) + 1e-3;
+      ExpectColor(at(rho), want, tolerance);
+    }
+  }
+}
+
 TEST(MipTexture, MinifiedCheckerAveragesInsteadOfAliasing) {
   // 8 × 8 texels alternating 0 and 1: a footprint of 8 texels reads the last level, the mean.
   std::vector<float> rgb;
