@@ -424,14 +424,10 @@ TexturePass::TexturePass(const SceneData& scene, FrameBuffers& frame, int thread
   state->rays = PixelRays(scene.camera, 0, 0, frame.width, frame.height);
   PixelSteps(scene.camera, state->across, state->down);
   state_ = std::move(state);
+  textured_ = TexturedObjects(scene);
 }
 
 TexturePass::~TexturePass() = default;
-
-bool TexturePass::Textures(int object) const {
-  return state_ && object >= 0 && object < int(state_->targetOf.size()) &&
-         state_->targetOf[std::size_t(object)] >= 0;
-}
 
 bool TexturePass::Colour(const TexturedHit& h) const {
   if (!state_) return true;  // nothing is textured

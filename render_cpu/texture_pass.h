@@ -5,6 +5,7 @@
 // tiles render them or after a device rendered the geometry. Runs on the CPU whatever rendered
 // the geometry; every pixel is independent, so the result does not depend on the thread count.
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -75,8 +76,11 @@ class TexturePass {
   TexturePass(const TexturePass&) = delete;
   TexturePass& operator=(const TexturePass&) = delete;
 
-  // Whether scene object `object` is textured (false for any index beyond the scene's).
-  bool Textures(int object) const;
+  // Whether scene object `object` is textured (false for any index beyond the scene's). Asked
+  // at every pixel of a frame, so kept inline.
+  bool Textures(int object) const {
+    return object >= 0 && std::size_t(object) < textured_.size() && textured_[std::size_t(object)];
+  }
   // Colours the pixel of a hit within the frame (from any thread, each pixel at most once);
   // false where its coordinates need the lookup by nearest triangle, which Finish builds.
   bool Colour(const TexturedHit& hit) const;
@@ -86,6 +90,7 @@ class TexturePass {
  private:
   struct State;
   std::unique_ptr<State> state_;
+  std::vector<char> textured_;  // per scene object, once the pass is built: TexturedObjects
 };
 
 }  // namespace fm
