@@ -97,7 +97,7 @@ inline Rgba Load(const float* texel) {
 
 // A finite x > 1 as 2^level · m with m in [1, 2), and log2 m from the series
 // 2/ln 2 · (z + z³/3 + … + z¹¹/11), z = (m − 1)/(m + 1) < 1/3: short of log2 m by less than
-// 2/ln 2 · z¹³/13 / (1 − z²) < 1e-7, so in [0, 1).
+// 2/ln 2 · z¹³/13 / (1 − z²) < 2e-7, so in [0, 1).
 void Log2Parts(double x, int& level, double& fraction) {
   const auto bits = std::bit_cast<std::uint64_t>(x);
   level = int((bits >> 52) & 0x7ff) - 1023;

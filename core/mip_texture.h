@@ -33,7 +33,7 @@ class MipTexture {
   // texels of the first level, ρ = max(|dsdx|, |dsdy|)·width and max(|dtdx|, |dtdy|)·height,
   // whichever is larger, picks the levels: bilinear on the first where ρ ≤ 1, else bilinear on
   // levels ⌊log2 ρ⌋ and the next, blended by the fraction (the last level alone beyond it). The
-  // fraction is log2 ρ's to within 1e-7, from ρ's exponent and a series in its mantissa:
+  // fraction is log2 ρ's to within 2e-7, from ρ's exponent and a series in its mantissa:
   // arithmetic alone, so the same bits on every platform. A non-finite footprint counts as none.
   // Black where s or t is not finite.
   Vec3<double> Sample(double s, double t, double dsdx, double dtdx, double dsdy, double dtdy,

@@ -117,9 +117,9 @@ TEST(MipTexture, LevelsBlendByLog2OfTheFootprint) {
     for (const double f : {1e-9, 1e-3, 0.01, 0.125, 0.3, 0.5, 0.77, 0.99, 0.999999}) {
       const double rho = std::exp2(k + f), fraction = std::log2(rho) - k;
       const Vec3<double> want = fine + fraction * (coarse - fine);
-      // The blend's own error (1e-7 of the difference) and float filtering's (a few units in
+      // The blend's own error (2e-7 of the difference) and float filtering's (a few units in
       // the last place of values up to 64²).
-      const double tolerance = 1e-7 * glm::length(coarse - fine) + 1e-3;
+      const double tolerance = 2e-7 * glm::length(coarse - fine) + 1e-3;
       ExpectColor(at(rho), want, tolerance);
     }
   }
