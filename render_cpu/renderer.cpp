@@ -104,11 +104,21 @@ PixelRect TileRect(const Tiling& tiling, int tile) {
           std::min(y0 + tiling.tileSize, tiling.height)};
 }
 
-// The texture pass a worker hands the pixels of textured objects to (TexturedHit) as it renders
-// them, when the scene has any, and where it keeps those the pass leaves for its end.
+// The texture pass a worker hands the pixels of textured objects to (TexturedHit), when the
+// scene has any: a tile's are kept in `pending` as it renders and coloured when its geometry is
+// done, so that the tracing and the pass each run on their own, with their code and data in the
+// cache, rather than in turns at every pixel; those the pass leaves go to `left`, for its end.
 struct HitSink {
   const TexturePass* pass = nullptr;
+  std::vector<TexturedHit>* pending = nullptr;
   std::vector<TexturedHit>* left = nullptr;
+
+  void ColourPending() const {
+    if (!pass) return;
+    for (const TexturedHit& hit : *pending)
+      if (!pass->Colour(hit)) left->push_back(hit);
+    pending->clear();
+  }
 };
 
 template <class T>
@@ -144,7 +154,7 @@ void RenderRect(const SceneView<T>& scene, const TraceSettings& trace, int width
         n[1] = float(px.normal.y);
         n[2] = float(px.normal.z);
       }
-      if (textured && !sink.pass->Colour(hit)) sink.left->push_back(hit);
+      if (textured) sink.pending->push_back(hit);
     }
   }
 }
@@ -191,8 +201,9 @@ void RenderAll(const SceneData& scene, const RenderSettings& settings, const Til
   std::mutex progressMutex, leftMutex;
   auto worker = [&] {
     CellScene<T> cells(flat);
+    std::vector<TexturedHit> workerPending;
     std::vector<TexturedHit> workerLeft;  // in no particular order: each pixel is independent
-    const HitSink sink{pass, &workerLeft};
+    const HitSink sink{pass, &workerPending, &workerLeft};
     auto keepLeft = [&] {
       const std::lock_guard<std::mutex> lock(leftMutex);
       left.insert(left.end(), workerLeft.begin(), workerLeft.end());
@@ -213,6 +224,7 @@ void RenderAll(const SceneData& scene, const RenderSettings& settings, const Til
                      std::uint64_t(rect.y1 - rect.y0);
         RenderRect(view, settings.trace, tiling.width, rect, sink, out);
       }
+      sink.ColourPending();
       const int finished = done.fetch_add(1) + 1;
       if (control.progress) {
         std::lock_guard<std::mutex> lock(progressMutex);
@@ -267,8 +279,8 @@ FrameBuffers RenderFrame(const SceneData& sceneIn, const RenderSettings& setting
   if (settings.depth) out.depth.assign(pixels, 0.0f);
   if (settings.normal) out.normal.assign(pixels * 3, 0.0f);
   if (settings.object) out.object.assign(pixels, -1);
-  // The texture pass gets the pixels of textured objects as the tiles render them, and at the
-  // end those it could not colour then.
+  // The texture pass gets the pixels of textured objects tile by tile as the tiles render, and
+  // at the end those it could not colour then.
   std::unique_ptr<TexturePass> pass;
   if (!scene.textured.empty())
     pass = std::make_unique<TexturePass>(scene, out, settings.threads, settings.uv);

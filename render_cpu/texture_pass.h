@@ -62,9 +62,9 @@ void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads = 0,
 void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
                  FrameBuffers& frame, int threads = 0, bool uv = true);
 
-// The pass as RenderFrame runs it, hit by hit while the tiles render, so that a textured pixel
-// is coloured while its tile is still in the cache: TextureHits is a TexturePass, Colour for
-// every hit and Finish for those it leaves.
+// The pass as RenderFrame runs it, tile by tile as the tiles render: a tile's textured pixels
+// are coloured once its geometry is done, while they are still in the cache. TextureHits is a
+// TexturePass, Colour for every hit and Finish for those it leaves.
 class TexturePass {
  public:
   // Checks the scene and `frame` (its rgba) as ApplyTextures does and throws as it does, reads
