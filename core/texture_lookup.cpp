@@ -543,8 +543,8 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
   }
   rays_ = PixelRays(camera, rect_[0], rect_[1], rect_[2], rect_[3]);
   const std::size_t pixels = std::size_t(rect_[2] - rect_[0]) * std::size_t(rect_[3] - rect_[1]);
-  pixelTriangle_.assign(pixels, -1);
-  pixelDepth_.assign(pixels, Infinity<double>());
+  pixelTriangle_.resize(pixels);  // each band of Rasterise clears its own rows
+  pixelDepth_.resize(pixels);
   FillRecords(parallel, /*withPlanes=*/false);
   Rasterise(parallel);
 }
@@ -611,6 +611,11 @@ void UvLookup::Rasterise(const ParallelFor& parallel) {
     }
   });
   RunPieces(parallel, bands, rows, [&](int band, std::size_t first, std::size_t last) {
+    const std::size_t from = first * std::size_t(width), to = last * std::size_t(width);
+    std::fill(pixelTriangle_.begin() + std::ptrdiff_t(from),
+              pixelTriangle_.begin() + std::ptrdiff_t(to), -1);
+    std::fill(pixelDepth_.begin() + std::ptrdiff_t(from), pixelDepth_.begin() + std::ptrdiff_t(to),
+              Infinity<double>());
     const int top = y0 + int(first), bottom = y0 + int(last) - 1;
     for (int item = bandStart_[std::size_t(band)]; item < bandStart_[std::size_t(band) + 1];
          ++item) {

@@ -225,12 +225,13 @@ struct Target {
 };
 
 // Where the line from `origin` along `direction` (of length at least 1) meets the plane through p
-// with normal n, less p; 0 when it runs along the plane or meets it behind its origin.
+// with normal n, less p, given height = dot(p − origin, n); 0 when it runs along the plane or
+// meets it behind its origin.
 Vec3<double> OnTangentPlane(Vec3<double> origin, Vec3<double> direction, Vec3<double> p,
-                            Vec3<double> n) {
+                            Vec3<double> n, double height) {
   const double along = glm::dot(direction, n);
   if (!(std::fabs(along) > 1e-12)) return Vec3<double>(0.0);
-  const double t = glm::dot(p - origin, n) / along;
+  const double t = height / along;
   if (!(t > 0.0) || !IsFinite(t)) return Vec3<double>(0.0);
   return origin + t * direction - p;
 }
@@ -243,11 +244,13 @@ void Footprint(const CameraView<double>& camera, Vec3<double> across, Vec3<doubl
                Vec3<double> origin, Vec3<double> direction, Vec3<double> p, Vec3<double> n,
                Vec3<double>& dPdx, Vec3<double>& dPdy) {
   if (camera.orthographic) {
-    dPdx = OnTangentPlane(origin + across, direction, p, n);
-    dPdy = OnTangentPlane(origin + down, direction, p, n);
+    const Vec3<double> x = origin + across, y = origin + down;
+    dPdx = OnTangentPlane(x, direction, p, n, glm::dot(p - x, n));
+    dPdy = OnTangentPlane(y, direction, p, n, glm::dot(p - y, n));
   } else {
-    dPdx = OnTangentPlane(origin, direction + across, p, n);
-    dPdy = OnTangentPlane(origin, direction + down, p, n);
+    const double height = glm::dot(p - origin, n);  // the same for both rays
+    dPdx = OnTangentPlane(origin, direction + across, p, n, height);
+    dPdy = OnTangentPlane(origin, direction + down, p, n, height);
   }
 }
 
