@@ -15,6 +15,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "core/camera.h"
@@ -311,7 +312,8 @@ struct TexturePass::State {
   FrameBuffers& frame;
   bool uv;
   int threads;
-  std::vector<int> targetOf;  // per scene object: its target, or −1
+  // The pass's targetOf_: per scene object, its target or −1.
+  const std::vector<int>* targetOf = nullptr;
   std::vector<Target> targets;
   PixelRays rays;
   Vec3<double> across, down;  // PixelSteps
@@ -321,7 +323,7 @@ struct TexturePass::State {
 
   const Target* TargetOf(const TexturedHit& h) const {
     const int k =
-        h.object >= 0 && h.object < int(targetOf.size()) ? targetOf[std::size_t(h.object)] : -1;
+        h.object >= 0 && h.object < int(targetOf->size()) ? (*targetOf)[std::size_t(h.object)] : -1;
     return k < 0 ? nullptr : &targets[std::size_t(k)];
   }
 
@@ -389,8 +391,7 @@ TexturePass::TexturePass(const SceneData& scene, FrameBuffers& frame, int thread
 
   // Everything that can fail is checked before a pixel changes.
   auto state = std::make_unique<State>(scene, frame, uv, threads);
-  std::vector<int>& targetOf = state->targetOf;
-  targetOf.assign(scene.objects.size(), -1);
+  std::vector<int> targetOf(scene.objects.size(), -1);
   for (std::size_t k = 0; k < scene.textured.size(); ++k) {
     const TexturedObject& t = scene.textured[k];
     if (t.object < 0 || t.object >= int(scene.objects.size()))
@@ -427,7 +428,8 @@ TexturePass::TexturePass(const SceneData& scene, FrameBuffers& frame, int thread
   state->rays = PixelRays(scene.camera, 0, 0, frame.width, frame.height);
   PixelSteps(scene.camera, state->across, state->down);
   state_ = std::move(state);
-  textured_ = TexturedObjects(scene);
+  targetOf_ = std::move(targetOf);
+  state_->targetOf = &targetOf_;
 }
 
 TexturePass::~TexturePass() = default;

@@ -79,7 +79,8 @@ class TexturePass {
   // Whether scene object `object` is textured (false for any index beyond the scene's). Asked
   // at every pixel of a frame, so kept inline.
   bool Textures(int object) const {
-    return object >= 0 && std::size_t(object) < textured_.size() && textured_[std::size_t(object)];
+    return object >= 0 && std::size_t(object) < targetOf_.size() &&
+           targetOf_[std::size_t(object)] >= 0;
   }
   // Colours the pixel of a hit within the frame (from any thread, each pixel at most once);
   // false where its coordinates need the lookup by nearest triangle, which Finish builds.
@@ -90,7 +91,8 @@ class TexturePass {
  private:
   struct State;
   std::unique_ptr<State> state_;
-  std::vector<char> textured_;  // per scene object, once the pass is built: TexturedObjects
+  // Per scene object, once the pass is built: its entry in SceneData::textured, or −1.
+  std::vector<int> targetOf_;
 };
 
 }  // namespace fm
