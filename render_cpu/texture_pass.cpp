@@ -225,36 +225,6 @@ struct Target {
   }
 };
 
-// Where the line from `origin` along `direction` (of length at least 1) meets the plane through p
-// with normal n, less p, given height = dot(p − origin, n); 0 when it runs along the plane or
-// meets it behind its origin.
-Vec3<double> OnTangentPlane(Vec3<double> origin, Vec3<double> direction, Vec3<double> p,
-                            Vec3<double> n, double height) {
-  const double along = glm::dot(direction, n);
-  if (!(std::fabs(along) > 1e-12)) return Vec3<double>(0.0);
-  const double t = height / along;
-  if (!(t > 0.0) || !IsFinite(t)) return Vec3<double>(0.0);
-  return origin + t * direction - p;
-}
-
-// The pixel's footprint on the surface: where the rays of the pixels across and down from it
-// meet the tangent plane at p, less p. Those rays differ from the pixel's own (from `origin` along
-// `direction`, as PixelRays::Unnormalised gives it) by the camera's PixelSteps, so they need not be
-// normalised or worked out afresh.
-void Footprint(const CameraView<double>& camera, Vec3<double> across, Vec3<double> down,
-               Vec3<double> origin, Vec3<double> direction, Vec3<double> p, Vec3<double> n,
-               Vec3<double>& dPdx, Vec3<double>& dPdy) {
-  if (camera.orthographic) {
-    const Vec3<double> x = origin + across, y = origin + down;
-    dPdx = OnTangentPlane(x, direction, p, n, glm::dot(p - x, n));
-    dPdy = OnTangentPlane(y, direction, p, n, glm::dot(p - y, n));
-  } else {
-    const double height = glm::dot(p - origin, n);  // the same for both rays
-    dPdx = OnTangentPlane(origin, direction + across, p, n, height);
-    dPdy = OnTangentPlane(origin, direction + down, p, n, height);
-  }
-}
-
 // What the pass works from at a hit: its pixel, the pixel's ray (from `origin` along `direction`
 // unnormalised as PixelRays::Unnormalised gives it, and along `unit` as CameraRay gives it from
 // the same origin), and the surface point and unit normal the geometry left there.
@@ -297,6 +267,13 @@ void OnThreads(int count, const Work& work) {
   if (failure) std::rethrow_exception(failure);
 }
 
+// Threads for `work` pieces: `threads` as RenderSettings::threads (0: the machine's), at most
+// one a piece, at least one.
+int ThreadCount(int threads, std::size_t work) {
+  const int count = threads > 0 ? threads : int(std::thread::hardware_concurrency());
+  return int(std::min(std::size_t(std::max(count, 1)), std::max<std::size_t>(work, 1)));
+}
+
 void CheckSize(std::size_t size, std::size_t expected, const char* name) {
   if (size != expected)
     throw ValueError(std::string("texture pass: the frame's ") + name + " buffer holds " +
@@ -316,7 +293,6 @@ struct TexturePass::State {
   const std::vector<int>* targetOf = nullptr;
   std::vector<Target> targets;
   PixelRays rays;
-  Vec3<double> across, down;  // PixelSteps
 
   State(const SceneData& s, FrameBuffers& f, bool u, int t)
       : scene(s), frame(f), uv(u), threads(t) {}
@@ -333,7 +309,7 @@ struct TexturePass::State {
     if (!hit.found) return target.material.color;  // the samples give no coordinates
     if (source.kind == TextureSource::Kind::Checker) return CheckerColor(source, hit.uv);
     Vec3<double> dPdx, dPdy;
-    Footprint(scene.camera, across, down, at.origin, at.direction, at.p, at.n, dPdx, dPdy);
+    rays.Footprint(at.origin, at.direction, at.p, at.n, dPdx, dPdy);
     return target.image->Sample(
         hit.uv.x, hit.uv.y, glm::dot(hit.dUdP, dPdx), glm::dot(hit.dVdP, dPdx),
         glm::dot(hit.dUdP, dPdy), glm::dot(hit.dVdP, dPdy), TextureWrap::Periodic,
@@ -360,19 +336,12 @@ struct TexturePass::State {
 
   // The pass's threads, lent to a lookup's build.
   ParallelFor Parallel() const {
-    const int count = threads > 0 ? threads : int(std::thread::hardware_concurrency());
-    return [count](int pieces, const std::function<void(int)>& work) {
+    return [threads = threads](int pieces, const std::function<void(int)>& work) {
       std::atomic<int> nextPiece{0};
-      OnThreads(std::clamp(pieces, 1, std::max(count, 1)), [&] {
+      OnThreads(ThreadCount(threads, std::size_t(std::max(pieces, 0))), [&] {
         for (int k; (k = nextPiece.fetch_add(1)) < pieces;) work(k);
       });
     };
-  }
-
-  // Threads for `work` pieces: as RenderSettings::threads, at most one a piece.
-  int ThreadCount(std::size_t work) const {
-    const int count = threads > 0 ? threads : int(std::thread::hardware_concurrency());
-    return int(std::min(std::size_t(std::max(count, 1)), std::max<std::size_t>(work, 1)));
   }
 };
 
@@ -426,7 +395,6 @@ TexturePass::TexturePass(const SceneData& scene, FrameBuffers& frame, int thread
   for (Target& target : targets)
     target.Build(scene.camera, 0, 0, frame.width, frame.height, parallel);
   state->rays = PixelRays(scene.camera, 0, 0, frame.width, frame.height);
-  PixelSteps(scene.camera, state->across, state->down);
   state_ = std::move(state);
   targetOf_ = std::move(targetOf);
   state_->targetOf = &targetOf_;
@@ -464,7 +432,7 @@ void TexturePass::Finish(const std::vector<TexturedHit>& left) {
   for (std::size_t k = 0; k < s.targets.size(); ++k)
     if (lo[k].x <= hi[k].x) s.targets[k].BuildNearest(lo[k], hi[k], parallel);
   std::atomic<std::size_t> next{0};
-  OnThreads(s.ThreadCount(left.size() / 64 + 1), [&] {
+  OnThreads(ThreadCount(s.threads, left.size() / 64 + 1), [&] {
     for (std::size_t q; (q = next.fetch_add(64)) < left.size();)
       for (std::size_t e = std::min(left.size(), q + 64); q < e; ++q) {
         const TexturedHit& h = left[q];
@@ -491,9 +459,7 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits, F
   std::mutex mutex;
   std::vector<TexturedHit> left;
   std::atomic<int> next{0};
-  const int count = std::clamp(threads > 0 ? threads : int(std::thread::hardware_concurrency()), 1,
-                               std::max(1, chunks));
-  OnThreads(count, [&] {
+  OnThreads(ThreadCount(threads, std::size_t(chunks)), [&] {
     std::vector<TexturedHit> mine;
     for (int chunk; (chunk = next.fetch_add(1)) < chunks;) {
       const std::size_t end = std::min(hits.size(), std::size_t(chunk + 1) * kHitsPerChunk);

@@ -122,5 +122,53 @@ TEST(Camera, PixelRaysAreCameraRaysBitForBit) {
   }
 }
 
+// The footprint: where the rays of the pixels across and down (CameraRay of (i + 1, j) and
+// (i, j + 1), found on their own) meet the tangent plane at a point of the pixel's ray, less
+// that point; none for rays along the plane or meeting it behind them.
+TEST(Camera, PixelFootprintIsWhereTheNextPixelsRaysMeetTheTangentPlane) {
+  const CameraView<double> cameras[2] = {
+      MakeCamera({0.3, -2.7, 1.1}, {0.1, 0.2, 0}, {0, 0, 1}, false, 37.0, 0.0, 61, 43),
+      MakeCamera({2.5, 1.0, -0.7}, {0, 0, 0}, {0, 1, 0}, true, 0.0, 3.3, 61, 43)};
+  // The point where a ray meets the plane through p with normal n, less p.
+  auto meet = [](const Ray<double>& ray, Vec3<double> p, Vec3<double> n) {
+    const double t = glm::dot(p - ray.origin, n) / glm::dot(ray.direction, n);
+    return ray.origin + t * ray.direction - p;
+  };
+  for (const CameraView<double>& cam : cameras) {
+    const PixelRays rays(cam, 0, 0, 61, 43);
+    for (const int i : {0, 17, 59})
+      for (const int j : {0, 22, 41}) {
+        const Ray<double> ray = CameraRay(cam, i, j);
+        const Vec3<double> p = ray.origin + 3.1 * ray.direction;
+        // Tilted from facing the ray by about 40°.
+        const Vec3<double> n = glm::normalize(-ray.direction + 0.8 * cam.right + 0.2 * cam.up);
+        Vec3<double> origin, direction, dPdx, dPdy;
+        rays.Unnormalised(i, j, origin, direction);
+        rays.Footprint(origin, direction, p, n, dPdx, dPdy);
+        const Vec3<double> wantX = meet(CameraRay(cam, i + 1, j), p, n);
+        const Vec3<double> wantY = meet(CameraRay(cam, i, j + 1), p, n);
+        ASSERT_GT(glm::length(wantX), 1e-3);
+        EXPECT_LT(glm::length(dPdx - wantX), 1e-12 * 3.1) << i << ", " << j;
+        EXPECT_LT(glm::length(dPdy - wantY), 1e-12 * 3.1) << i << ", " << j;
+        // The steps lie in the plane.
+        EXPECT_NEAR(glm::dot(dPdx, n), 0.0, 1e-12);
+        EXPECT_NEAR(glm::dot(dPdy, n), 0.0, 1e-12);
+        // On an orthographic camera every ray is parallel to a plane along the pixel's ray: no
+        // footprint.
+        if (cam.orthographic) {
+          const Vec3<double> along = glm::normalize(glm::cross(ray.direction, cam.up));
+          rays.Footprint(origin, direction, p, along, dPdx, dPdy);
+          EXPECT_EQ(dPdx, Vec3<double>(0.0));
+          EXPECT_EQ(dPdy, Vec3<double>(0.0));
+        }
+        // A point behind the ray's origin gives none.
+        rays.Footprint(origin, direction, ray.origin - 2.0 * ray.direction, -ray.direction, dPdx,
+                       dPdy);
+        EXPECT_EQ(dPdx, Vec3<double>(0.0));
+        EXPECT_EQ(dPdy, Vec3<double>(0.0));
+      }
+  }
+}
+
 }  // namespace
 }  // namespace fm
