@@ -203,7 +203,7 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
   mesh_ = &mesh;
   Vec3<double> lo, hi;
   const int usableCount = MarkUsable(lo, hi);
-  pixelTriangle_.clear();
+  std::fill(rect_, rect_ + 4, 0);  // no pixel: every AtPixel is outside
   if (usableCount == 0) return;
 
   const double spacing = SpacingOf(mesh, usable_, lo, hi, usableCount);
@@ -483,8 +483,6 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
   rect_[1] = y0;
   rect_[2] = std::max(x0, x1);
   rect_[3] = std::max(y0, y1);
-  pixelTriangle_.clear();
-  pixelDepth_.clear();
   pixelTriangles_.clear();
   Vec3<double> lo, hi;
   const int usableCount = MarkUsable(lo, hi);
@@ -543,7 +541,9 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
   }
   rays_ = PixelRays(camera, rect_[0], rect_[1], rect_[2], rect_[3]);
   const std::size_t pixels = std::size_t(rect_[2] - rect_[0]) * std::size_t(rect_[3] - rect_[1]);
-  pixelTriangle_.resize(pixels);  // each band of Rasterise clears its own rows
+  // Storage kept from an earlier build is not cleared here (a resize fills only what it adds):
+  // each band of Rasterise clears its own rows.
+  pixelTriangle_.resize(pixels);
   pixelDepth_.resize(pixels);
   FillRecords(parallel, /*withPlanes=*/false);
   Rasterise(parallel);
@@ -666,8 +666,7 @@ bool UvLookup::AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit)
   auto at = [&](int x, int y) {
     return std::size_t(y - rect_[1]) * std::size_t(width) + std::size_t(x - rect_[0]);
   };
-  if (pixelTriangle_.empty() || i < rect_[0] || i >= rect_[2] || j < rect_[1] || j >= rect_[3])
-    return false;
+  if (i < rect_[0] || i >= rect_[2] || j < rect_[1] || j >= rect_[3]) return false;
   auto facing = [&](int t) {
     return glm::dot(triangles_[std::size_t(t)].normal, n) > kTriangleAgreement;
   };

@@ -717,5 +717,47 @@ TEST(UvLookup, ParallelPixelBuildAnswersAsASerialOne) {
   EXPECT_GT(found, 900);
 }
 
+TEST(UvLookup, LookupBuiltAgainAnswersAsAFreshOne) {
+  // A lookup keeps its storage from one build to the next (the texture pass reuses them frame
+  // after frame): whatever it was built for before, it answers as one built only now.
+  const TextureMesh mesh = UnitSphere();
+  const std::vector<CameraView<double>> cameras = SphereCameras(64, 48);
+  UvLookup reused;
+  auto expectFresh = [&](const CameraView<double>& camera, int x0, int y0, int x1, int y1,
+                         const char* what) {
+    UvLookup fresh;
+    fresh.BuildForPixels(mesh, camera, x0, y0, x1, y1);
+    reused.BuildForPixels(mesh, camera, x0, y0, x1, y1);
+    int found = 0;
+    for (int j = 0; j < camera.height; ++j)
+      for (int i = 0; i < camera.width; ++i) {
+        Vec3<double> p;
+        if (!OnSphere(CameraRay(camera, i, j), 1.0, p)) continue;
+        UvHit a, b;
+        const bool fa = fresh.AtPixel(i, j, p, glm::normalize(p), a);
+        ASSERT_EQ(fa, reused.AtPixel(i, j, p, glm::normalize(p), b))
+            << what << ' ' << i << ", " << j;
+        if (!fa) continue;
+        EXPECT_EQ(a.uv, b.uv) << what;
+        EXPECT_EQ(a.dUdP, b.dUdP) << what;
+        ++found;
+      }
+    EXPECT_GT(found, 200) << what;
+  };
+  expectFresh(cameras[0], 0, 0, 64, 48, "first");
+  expectFresh(cameras[1], 8, 6, 40, 30, "other camera, smaller rectangle");
+  expectFresh(cameras[0], 0, 0, 64, 48, "larger rectangle again");
+  // Built for points alone, it answers no pixel, as a lookup never built for pixels.
+  reused.Build(mesh);
+  for (int j = 0; j < 48; ++j)
+    for (int i = 0; i < 64; ++i) {
+      Vec3<double> p;
+      if (!OnSphere(CameraRay(cameras[0], i, j), 1.0, p)) continue;
+      UvHit hit;
+      ASSERT_FALSE(reused.AtPixel(i, j, p, glm::normalize(p), hit)) << i << ", " << j;
+    }
+  expectFresh(cameras[1], 0, 0, 64, 48, "after a build for points");
+}
+
 }  // namespace
 }  // namespace fm
