@@ -1,6 +1,7 @@
 #include "anim/advection.h"
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -527,14 +528,19 @@ size_t ThreadCount(int setting, size_t work, size_t minPerThread) {
   return Max<size_t>(1, Min(wanted, work / minPerThread));
 }
 
-// Runs body(begin, end, chunk) over [0, n) in `threads` fixed contiguous chunks, the first on the
-// calling thread.
+// Runs body(piece, begin, end) over [0, n) in pieces of `size` items, piece k holding
+// [k·size, (k + 1)·size), on `threads` threads (the calling thread among them), each taking the
+// next piece when it is done with one: a thread on a busier core takes fewer. For bodies whose
+// results do not depend on which thread ran a piece.
 template <class Body>
-void ParallelChunks(size_t threads, size_t n, const Body& body) {
+void SharedPieces(size_t threads, size_t n, size_t size, const Body& body) {
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t k; (k = next.fetch_add(1)) * size < n;) body(k, k * size, Min(n, (k + 1) * size));
+  };
   std::vector<std::thread> workers;
-  for (size_t k = 1; k < threads; ++k)
-    workers.emplace_back([&, k] { body(n * k / threads, n * (k + 1) / threads, k); });
-  body(0, n / threads, 0);
+  for (size_t k = 1; k < threads; ++k) workers.emplace_back(work);
+  work();
   for (std::thread& w : workers) w.join();
 }
 
@@ -662,13 +668,15 @@ class MeshEditor {
 
   void ScanAll(Candidates& out) const {
     const size_t n = s_.triangles.size();
-    const size_t threads = ThreadCount(settings_.threads, n, 16384);
-    std::vector<Candidates> parts(threads);
-    ParallelChunks(threads, n, [&](size_t begin, size_t end, size_t chunk) {
-      for (size_t t = begin; t < end; ++t) ScanTriangle(t, true, parts[chunk]);
-    });
-    out = std::move(parts[0]);
-    for (size_t k = 1; k < threads; ++k) out.Append(parts[k]);
+    // Each piece's candidates apart, then put together in the pieces' order: the triangles'.
+    constexpr size_t kPiece = 8192;
+    std::vector<Candidates> parts((n + kPiece - 1) / kPiece);
+    SharedPieces(ThreadCount(settings_.threads, n, 16384), n, kPiece,
+                 [&](size_t piece, size_t begin, size_t end) {
+                   for (size_t t = begin; t < end; ++t) ScanTriangle(t, true, parts[piece]);
+                 });
+    out = Candidates{};
+    for (const Candidates& part : parts) out.Append(part);
   }
 
   // Appends what the touched triangles now hold; candidates already listed that an edit made
@@ -1266,8 +1274,8 @@ void Advection::MoveSamples(const AdvectionFrame& next) {
 
   // Each sample's result is its own: the chunks only decide who computes it.
   const size_t n = samples_.positions.size();
-  ParallelChunks(ThreadCount(settings_.threads, n, 256), n,
-                 [&](size_t begin, size_t end, size_t) { MoveRange(m, samples_, begin, end); });
+  SharedPieces(ThreadCount(settings_.threads, n, 256), n, 1024,
+               [&](size_t, size_t begin, size_t end) { MoveRange(m, samples_, begin, end); });
 }
 
 void Advection::Step(const AdvectionFrame& next) {

@@ -550,6 +550,36 @@ TEST(Advection, ResultDoesNotDependOnTheThreadCount) {
   EXPECT_TRUE(Identical(results[0], results[2]));
 }
 
+TEST(Advection, LargeMeshesGiveTheSameResultOnAnyThreadCount) {
+  // Enough triangles that the editor's scan runs in several pieces on two and three threads
+  // (and the samples' moves in many), with edits every frame.
+  const auto Moving = [](int frame) {
+    Shape s = Blob();
+    s.placements[1] = Scaled(V(0.35), V(0.9, 0.03 * frame, 0.1));
+    FieldParams jitter = Field(FieldKind::Jitter);
+    jitter.amplitude = 0.01;
+    jitter.scale = 0.3;
+    jitter.seed = 9;
+    return Frame(s, {Field(FieldKind::Stick), jitter});
+  };
+  std::vector<SampleSet> results;
+  for (int threads : {1, 2, 3}) {
+    AdvectionSettings settings = Settings(0.025);
+    settings.threads = threads;
+    Advection adv(Moving(0), SphericalChart(), settings);
+    ASSERT_GT(adv.Samples().triangles.size(), 3u * 16384u) << adv.Samples().triangles.size();
+    long long edits = 0;
+    for (int frame = 1; frame <= 8; ++frame) {
+      adv.Step(Moving(frame));
+      edits += adv.LastEdits().Total();
+    }
+    EXPECT_GT(edits, 0);
+    results.push_back(adv.Samples());
+  }
+  EXPECT_TRUE(Identical(results[0], results[1]));
+  EXPECT_TRUE(Identical(results[0], results[2]));
+}
+
 TEST(Advection, BadSettingsAndFramesThrowValueError) {
   const AdvectionFrame f = Frame(Blob(), {});
   const auto Throws = [&](AdvectionSettings s, const std::string& name) {
