@@ -1272,7 +1272,7 @@ void Advection::MoveSamples(const AdvectionFrame& next) {
   m.tolerance = Tolerance(next, seedSize_);
   m.maxStep = settings_.spacing;
 
-  // Each sample's result is its own: the chunks only decide who computes it.
+  // Each sample's result is its own: the pieces only decide who computes it.
   const size_t n = samples_.positions.size();
   SharedPieces(ThreadCount(settings_.threads, n, 256), n, 1024,
                [&](size_t, size_t begin, size_t end) { MoveRange(m, samples_, begin, end); });
