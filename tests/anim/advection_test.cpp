@@ -525,57 +525,56 @@ TEST(Advection, StickFollowsAMovingPerturbationWeightedByItsShare) {
   EXPECT_GT(inside, 10);
 }
 
-TEST(Advection, ResultDoesNotDependOnTheThreadCount) {
-  const auto Moving = [](int frame) {
+// The samples after `frames` steps of a blob whose perturbation moves `speed` a frame, carried
+// by stick and jitter (and, with `elastic`, an elastic field at half weight), advected on 1, 2
+// and 3 threads; `triangles` is the seed mesh's triangle count.
+std::vector<SampleSet> OnOneTwoAndThreeThreads(double spacing, int frames, double speed,
+                                               bool elastic, std::size_t& triangles) {
+  const auto Moving = [&](int frame) {
     Shape s = Blob();
-    s.placements[1] = Scaled(V(0.35), V(0.9, 0.01 * frame, 0.1));
+    s.placements[1] = Scaled(V(0.35), V(0.9, speed * frame, 0.1));
     FieldParams jitter = Field(FieldKind::Jitter);
     jitter.amplitude = 0.01;
     jitter.scale = 0.3;
     jitter.seed = 5;
-    FieldParams elastic = Field(FieldKind::Elastic);
-    elastic.weight = 0.5;
-    return Frame(s, {Field(FieldKind::Stick), jitter, elastic});
+    std::vector<FieldParams> fields = {Field(FieldKind::Stick), jitter};
+    if (elastic) {
+      fields.push_back(Field(FieldKind::Elastic));
+      fields.back().weight = 0.5;
+    }
+    return Frame(s, fields);
   };
   std::vector<SampleSet> results;
   for (int threads : {1, 2, 3}) {
-    AdvectionSettings settings = Settings(0.05);
+    AdvectionSettings settings = Settings(spacing);
     settings.threads = threads;
     Advection adv(Moving(0), SphericalChart(), settings);
-    ASSERT_GT(adv.Samples().positions.size(), 3000u);
-    for (int frame = 1; frame <= 50; ++frame) adv.Step(Moving(frame));
+    triangles = adv.Samples().triangles.size();
+    int edits = 0;
+    for (int frame = 1; frame <= frames; ++frame) {
+      adv.Step(Moving(frame));
+      edits += adv.LastEdits().Total();
+    }
+    EXPECT_GT(edits, 0) << threads << " threads";
     results.push_back(adv.Samples());
   }
+  return results;
+}
+
+TEST(Advection, ResultDoesNotDependOnTheThreadCount) {
+  std::size_t triangles = 0;
+  const std::vector<SampleSet> results = OnOneTwoAndThreeThreads(0.05, 50, 0.01, true, triangles);
+  ASSERT_GT(triangles, 6000u);
   EXPECT_TRUE(Identical(results[0], results[1]));
   EXPECT_TRUE(Identical(results[0], results[2]));
 }
 
 TEST(Advection, LargeMeshesGiveTheSameResultOnAnyThreadCount) {
   // Enough triangles that the editor's scan runs in several pieces on two and three threads
-  // (and the samples' moves in many), with edits every frame.
-  const auto Moving = [](int frame) {
-    Shape s = Blob();
-    s.placements[1] = Scaled(V(0.35), V(0.9, 0.03 * frame, 0.1));
-    FieldParams jitter = Field(FieldKind::Jitter);
-    jitter.amplitude = 0.01;
-    jitter.scale = 0.3;
-    jitter.seed = 9;
-    return Frame(s, {Field(FieldKind::Stick), jitter});
-  };
-  std::vector<SampleSet> results;
-  for (int threads : {1, 2, 3}) {
-    AdvectionSettings settings = Settings(0.025);
-    settings.threads = threads;
-    Advection adv(Moving(0), SphericalChart(), settings);
-    ASSERT_GT(adv.Samples().triangles.size(), 3u * 16384u) << adv.Samples().triangles.size();
-    long long edits = 0;
-    for (int frame = 1; frame <= 8; ++frame) {
-      adv.Step(Moving(frame));
-      edits += adv.LastEdits().Total();
-    }
-    EXPECT_GT(edits, 0);
-    results.push_back(adv.Samples());
-  }
+  // (and the samples' moves in many).
+  std::size_t triangles = 0;
+  const std::vector<SampleSet> results = OnOneTwoAndThreeThreads(0.025, 8, 0.03, false, triangles);
+  ASSERT_GT(triangles, 3u * 16384u);
   EXPECT_TRUE(Identical(results[0], results[1]));
   EXPECT_TRUE(Identical(results[0], results[2]));
 }
