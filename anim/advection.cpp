@@ -548,6 +548,8 @@ void SharedPieces(size_t threads, size_t n, size_t size, const Body& body) {
 struct EditBufferRefs {
   std::vector<char>&dead, &dirtyMark, &used;
   std::vector<int>&dirty, &newIndex, &newTriangle;
+  std::vector<std::array<int, 3>>& spareTriangles;
+  std::vector<int>& spareTwins;
 };
 
 // Splits, tears, flips and merges on one sample set; positions of the samples already in place.
@@ -570,7 +572,9 @@ class MeshEditor {
         dirty_(buffers.dirty),
         newIndex_(buffers.newIndex),
         newTriangle_(buffers.newTriangle),
-        used_(buffers.used) {
+        used_(buffers.used),
+        spareTriangles_(buffers.spareTriangles),
+        spareTwins_(buffers.spareTwins) {
     split2_ = Square(settings.splitRatio * settings.spacing);
     tear2_ = Square(settings.tearRatio * settings.spacing);
     merge2_ = Square(settings.mergeRatio * settings.spacing);
@@ -1033,8 +1037,9 @@ class MeshEditor {
         }
   }
 
-  // Removes dead samples and triangles, keeping the order of the rest. The samples' arrays and
-  // the triangles are separate work, done side by side when there are threads for it.
+  // Removes dead samples and triangles, keeping the order of the rest. The samples' arrays are
+  // one piece of work, the triangles (moved into the spare arrays, then swapped in) pieces of
+  // kTrianglePiece more, taken by whichever thread is free when there are threads for it.
   void Compact() {
     const size_t n = s_.positions.size();
     std::vector<int>& newIndex = newIndex_;
@@ -1042,6 +1047,17 @@ class MeshEditor {
     int kept = 0;
     for (size_t i = 0; i < n; ++i)
       if (!dead_[i]) newIndex[i] = kept++;
+    const size_t tn = s_.triangles.size();
+    std::vector<int>& newTriangle = newTriangle_;
+    newTriangle.assign(tn, -1);
+    int keptTriangles = 0;
+    for (size_t t = 0; t < tn; ++t)
+      if (s_.triangles[t][0] >= 0) newTriangle[t] = keptTriangles++;
+    spareTriangles_.resize(size_t(keptTriangles));
+    spareTwins_.resize(3 * size_t(keptTriangles));
+    std::vector<char>& used = used_;
+    used.assign(size_t(kept), 0);
+
     const auto MoveSamples = [&] {
       if (size_t(kept) == n) return;
       const auto Keep = [&](auto& v) {
@@ -1055,45 +1071,37 @@ class MeshEditor {
       Keep(s_.rest);
       Keep(s_.velocity);
     };
-    bool loose = false;
-    const auto MoveTriangles = [&] {
-      const size_t tn = s_.triangles.size();
-      std::vector<int>& newTriangle = newTriangle_;
-      newTriangle.assign(tn, -1);
-      int keptTriangles = 0;
-      for (size_t t = 0; t < tn; ++t)
-        if (s_.triangles[t][0] >= 0) newTriangle[t] = keptTriangles++;
-      std::vector<char>& used = used_;
-      used.assign(size_t(kept), 0);
-      for (size_t t = 0; t < tn; ++t) {
+    const auto MoveTriangles = [&](size_t begin, size_t end) {
+      for (size_t t = begin; t < end; ++t) {
         const int nt = newTriangle[t];
         if (nt < 0) continue;
         std::array<int, 3> tri = s_.triangles[t];
         for (int& v : tri) {
           v = newIndex[size_t(v)];
-          used[size_t(v)] = 1;
+          // Pieces on other threads may mark the same sample: each writes the same 1.
+          std::atomic_ref<char>(used[size_t(v)]).store(1, std::memory_order_relaxed);
         }
-        s_.triangles[size_t(nt)] = tri;
+        spareTriangles_[size_t(nt)] = tri;
         for (int e = 0; e < 3; ++e) {
           const int twin = twins_[3 * t + size_t(e)];
           const int other = twin < 0 ? -1 : newTriangle[size_t(twin / 3)];
-          twins_[3 * size_t(nt) + size_t(e)] = other < 0 ? -1 : 3 * other + twin % 3;
+          spareTwins_[3 * size_t(nt) + size_t(e)] = other < 0 ? -1 : 3 * other + twin % 3;
         }
       }
-      s_.triangles.resize(size_t(keptTriangles));
-      twins_.resize(3 * size_t(keptTriangles));
-      loose = std::find(used.begin(), used.end(), 0) != used.end();
     };
-    if (ThreadCount(settings_.threads, n, 16384) >= 2) {
-      std::thread other(MoveTriangles);
-      MoveSamples();
-      other.join();
-    } else {
-      MoveSamples();
-      MoveTriangles();
-    }
-    hasLoose_ = loose;
+    const size_t trianglePieces = (tn + kTrianglePiece - 1) / kTrianglePiece;
+    SharedPieces(ThreadCount(settings_.threads, n, 16384), trianglePieces + 1, 1,
+                 [&](size_t piece, size_t, size_t) {
+                   if (piece == 0) return MoveSamples();
+                   const size_t begin = (piece - 1) * kTrianglePiece;
+                   MoveTriangles(begin, Min(tn, begin + kTrianglePiece));
+                 });
+    s_.triangles.swap(spareTriangles_);
+    twins_.swap(spareTwins_);
+    hasLoose_ = std::find(used.begin(), used.end(), 0) != used.end();
   }
+
+  static constexpr size_t kTrianglePiece = 16384;
 
   SampleSet& s_;
   std::vector<int>& twins_;
@@ -1112,6 +1120,8 @@ class MeshEditor {
   std::vector<int>& dirty_;
   std::vector<int>&newIndex_, &newTriangle_;  // Compact's
   std::vector<char>& used_;
+  std::vector<std::array<int, 3>>& spareTriangles_;
+  std::vector<int>& spareTwins_;
   std::vector<int> ringA_, ringB_, ringTrisA_, ringTrisB_, scratch_, scratchTris_;
 };
 
@@ -1208,8 +1218,9 @@ Advection::Advection(const AdvectionFrame& first, const ChartSpec& spec,
 }
 
 bool Advection::MaintainMesh(const AdvectionFrame& frame, int passes) {
-  const EditBufferRefs buffers{buffers_.dead,  buffers_.dirtyMark, buffers_.used,
-                               buffers_.dirty, buffers_.newIndex,  buffers_.newTriangle};
+  const EditBufferRefs buffers{buffers_.dead,           buffers_.dirtyMark, buffers_.used,
+                               buffers_.dirty,          buffers_.newIndex,  buffers_.newTriangle,
+                               buffers_.spareTriangles, buffers_.spareTwins};
   const size_t limit = sampleLimit_ > 0 ? sampleLimit_ : std::numeric_limits<size_t>::max();
   MeshEditor editor(samples_, twins_, buffers, frame, settings_, Tolerance(frame, seedSize_), limit,
                     hasLoose_);

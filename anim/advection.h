@@ -142,6 +142,9 @@ class Advection {
   struct EditBuffers {
     std::vector<char> dead, dirtyMark, used;
     std::vector<int> dirty, newIndex, newTriangle;
+    // The triangles and their twins are compacted into these, then swapped with them.
+    std::vector<std::array<int, 3>> spareTriangles;
+    std::vector<int> spareTwins;
   };
 
   void MoveSamples(const AdvectionFrame& next);
