@@ -15,6 +15,9 @@ constexpr double kMaxCells = double(1 << 20);
 // Pieces of the triangles whose cell overlaps a parallel build tests at once: a few per thread,
 // so that unequal pieces even out.
 constexpr std::size_t kBuildPieces = 32;
+// The rasterisation tests every pixel of a triangle's bounds, row by row, when they span fewer
+// columns than this: fewer operations than finding each row's span first.
+constexpr int kNarrowColumns = 8;
 
 // Face normals within 60° of the query's, vertex normals within about 73°: the guards that keep
 // the far side of a thin sheet from lending its coordinates.
@@ -630,16 +633,20 @@ void UvLookup::Rasterise(const ParallelFor& parallel) {
       const double alongUp = glm::dot(camera_.up, tri.normal);
       const double alongForward = glm::dot(camera_.forward, tri.normal);
       const double toPlane = glm::dot(tri.a - camera_.position, tri.normal);
+      const bool narrow = r.hi[0] - r.lo[0] < kNarrowColumns;
       for (int j = j0; j <= j1; ++j) {
         const double rowTerm = rays_.DownScale(j) * alongUp;
-        // The row's span within a pixel of where the edges cross it (the test below decides).
+        // The row's span within a pixel of where the edges cross it, or its bounds for a narrow
+        // triangle (the test below decides).
         double first = r.lo[0], last = r.hi[0];
-        for (int k = 0; k < 3; ++k) {
-          const double cross = -(e.dj[k] * j + e.at[k]) * e.inverse[k];
-          if (e.di[k] > 0.0) first = Max(first, std::ceil(cross) - 1.0);
-          if (e.di[k] < 0.0) last = Min(last, std::floor(cross) + 1.0);
+        if (!narrow) {
+          for (int k = 0; k < 3; ++k) {
+            const double cross = -(e.dj[k] * j + e.at[k]) * e.inverse[k];
+            if (e.di[k] > 0.0) first = Max(first, std::ceil(cross) - 1.0);
+            if (e.di[k] < 0.0) last = Min(last, std::floor(cross) + 1.0);
+          }
+          if (!(first <= last)) continue;  // then both lie within the bounds
         }
-        if (!(first <= last)) continue;  // then both lie within the bounds
         for (int i = int(first); i <= int(last); ++i) {
           // Evaluated as di·i + dj·j + at, whatever the order of the pixels.
           const bool inside = (e.di[0] * i + e.dj[0] * j + e.at[0] >= 0.0) &

@@ -582,34 +582,39 @@ std::vector<CameraView<double>> SphereCameras(int width, int height) {
 
 TEST(UvLookup, PixelsInterpolateWhereTheirRaysMeetTheMesh) {
   const TextureMesh mesh = UnitSphere();
-  for (const CameraView<double>& camera : SphereCameras(72, 54)) {
-    UvLookup lookup;
-    lookup.BuildForPixels(mesh, camera, 0, 0, camera.width, camera.height);
-    int answered = 0;
-    for (int j = 0; j < camera.height; ++j)
-      for (int i = 0; i < camera.width; ++i) {
-        const Ray<double> ray = CameraRay(camera, i, j);
-        Vec3<double> p;
-        double t;
-        Vec3<double> w;
-        if (!OnSphere(ray, 1.0, p)) continue;
-        const int k = CastRay(mesh, ray.origin, ray.direction, t, w);
-        const Vec3<double> n = glm::normalize(p);
-        const Vec3<double> q = ray.origin + t * ray.direction;
-        // Away from the guards' limits (a tenth of the spacing, 60°), where the rule is plain.
-        if (k < 0 || !(glm::length(q - p) < 0.009) || !(glm::dot(FaceNormal(mesh, k), n) > 0.55))
-          continue;
-        if (std::hypot(p.x, p.y) < 0.2) continue;  // u is singular at the poles
-        UvHit hit;
-        ASSERT_TRUE(lookup.AtPixel(i, j, p, n, hit)) << i << ", " << j;
-        EXPECT_EQ(hit.source, UvSource::Triangle);
-        const Vec2<double> expected = UvOn(mesh, k, w);
-        EXPECT_NEAR(Unwrap(hit.uv.x, expected.x, 1.0), expected.x, 1e-9) << i << ", " << j;
-        EXPECT_NEAR(hit.uv.y, expected.y, 1e-9) << i << ", " << j;
-        ++answered;
-      }
-    EXPECT_GT(answered, 1200) << (camera.orthographic ? "orthographic" : "perspective");
-  }
+  // Triangles a few pixels wide (72 × 54), and about ten (240 × 180, every third pixel checked):
+  // the rasterisation tests narrow ones at every pixel of their bounds and finds a span per row
+  // for the others.
+  for (const auto [width, height, stride] : {std::array<int, 3>{72, 54, 1}, {240, 180, 3}})
+    for (const CameraView<double>& camera : SphereCameras(width, height)) {
+      UvLookup lookup;
+      lookup.BuildForPixels(mesh, camera, 0, 0, camera.width, camera.height);
+      int answered = 0;
+      for (int j = 0; j < camera.height; j += stride)
+        for (int i = 0; i < camera.width; i += stride) {
+          const Ray<double> ray = CameraRay(camera, i, j);
+          Vec3<double> p;
+          double t;
+          Vec3<double> w;
+          if (!OnSphere(ray, 1.0, p)) continue;
+          const int k = CastRay(mesh, ray.origin, ray.direction, t, w);
+          const Vec3<double> n = glm::normalize(p);
+          const Vec3<double> q = ray.origin + t * ray.direction;
+          // Away from the guards' limits (a tenth of the spacing, 60°), where the rule is plain.
+          if (k < 0 || !(glm::length(q - p) < 0.009) || !(glm::dot(FaceNormal(mesh, k), n) > 0.55))
+            continue;
+          if (std::hypot(p.x, p.y) < 0.2) continue;  // u is singular at the poles
+          UvHit hit;
+          ASSERT_TRUE(lookup.AtPixel(i, j, p, n, hit)) << i << ", " << j;
+          EXPECT_EQ(hit.source, UvSource::Triangle);
+          const Vec2<double> expected = UvOn(mesh, k, w);
+          EXPECT_NEAR(Unwrap(hit.uv.x, expected.x, 1.0), expected.x, 1e-9) << i << ", " << j;
+          EXPECT_NEAR(hit.uv.y, expected.y, 1e-9) << i << ", " << j;
+          ++answered;
+        }
+      EXPECT_GT(answered, 1200) << (camera.orthographic ? "orthographic " : "perspective ")
+                                << width;
+    }
 }
 
 TEST(UvLookup, PixelOffItsTriangleTakesTheNearestOfItsNeighbours) {
