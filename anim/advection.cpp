@@ -528,6 +528,12 @@ size_t ThreadCount(int setting, size_t work, size_t minPerThread) {
   return Max<size_t>(1, Min(wanted, work / minPerThread));
 }
 
+// The pieces the parallel steps hand out: samples to move, triangles to scan for edits, and
+// triangles to move into place when compacting.
+constexpr size_t kMovePiece = 1024;
+constexpr size_t kScanPiece = 8192;
+constexpr size_t kCompactPiece = 16384;
+
 // Runs body(piece, begin, end) over [0, n) in pieces of `size` items, piece k holding
 // [k·size, (k + 1)·size), on `threads` threads (the calling thread among them), each taking the
 // next piece when it is done with one: a thread on a busier core takes fewer. For bodies whose
@@ -673,9 +679,8 @@ class MeshEditor {
   void ScanAll(Candidates& out) const {
     const size_t n = s_.triangles.size();
     // Each piece's candidates apart, then put together in the pieces' order: the triangles'.
-    constexpr size_t kPiece = 8192;
-    std::vector<Candidates> parts((n + kPiece - 1) / kPiece);
-    SharedPieces(ThreadCount(settings_.threads, n, 16384), n, kPiece,
+    std::vector<Candidates> parts((n + kScanPiece - 1) / kScanPiece);
+    SharedPieces(ThreadCount(settings_.threads, n, 16384), n, kScanPiece,
                  [&](size_t piece, size_t begin, size_t end) {
                    for (size_t t = begin; t < end; ++t) ScanTriangle(t, true, parts[piece]);
                  });
@@ -1039,7 +1044,7 @@ class MeshEditor {
 
   // Removes dead samples and triangles, keeping the order of the rest. The samples' arrays are
   // one piece of work, the triangles (moved into the spare arrays, then swapped in) pieces of
-  // kTrianglePiece more, taken by whichever thread is free when there are threads for it.
+  // kCompactPiece more, taken by whichever thread is free when there are threads for it.
   void Compact() {
     const size_t n = s_.positions.size();
     std::vector<int>& newIndex = newIndex_;
@@ -1089,19 +1094,17 @@ class MeshEditor {
         }
       }
     };
-    const size_t trianglePieces = (tn + kTrianglePiece - 1) / kTrianglePiece;
+    const size_t trianglePieces = (tn + kCompactPiece - 1) / kCompactPiece;
     SharedPieces(ThreadCount(settings_.threads, n, 16384), trianglePieces + 1, 1,
                  [&](size_t piece, size_t, size_t) {
                    if (piece == 0) return MoveSamples();
-                   const size_t begin = (piece - 1) * kTrianglePiece;
-                   MoveTriangles(begin, Min(tn, begin + kTrianglePiece));
+                   const size_t begin = (piece - 1) * kCompactPiece;
+                   MoveTriangles(begin, Min(tn, begin + kCompactPiece));
                  });
     s_.triangles.swap(spareTriangles_);
     twins_.swap(spareTwins_);
     hasLoose_ = std::find(used.begin(), used.end(), 0) != used.end();
   }
-
-  static constexpr size_t kTrianglePiece = 16384;
 
   SampleSet& s_;
   std::vector<int>& twins_;
@@ -1285,7 +1288,7 @@ void Advection::MoveSamples(const AdvectionFrame& next) {
 
   // Each sample's result is its own: the pieces only decide who computes it.
   const size_t n = samples_.positions.size();
-  SharedPieces(ThreadCount(settings_.threads, n, 256), n, 1024,
+  SharedPieces(ThreadCount(settings_.threads, n, 256), n, kMovePiece,
                [&](size_t, size_t begin, size_t end) { MoveRange(m, samples_, begin, end); });
 }
 

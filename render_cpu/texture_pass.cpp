@@ -289,17 +289,16 @@ struct TexturePass::State {
   FrameBuffers& frame;
   bool uv;
   int threads;
-  // The pass's targetOf_: per scene object, its target or −1.
-  const std::vector<int>* targetOf = nullptr;
   std::vector<Target> targets;
   PixelRays rays;
 
   State(const SceneData& s, FrameBuffers& f, bool u, int t)
       : scene(s), frame(f), uv(u), threads(t) {}
 
-  const Target* TargetOf(const TexturedHit& h) const {
+  // The target of a hit's object by the pass's table (TexturePass::targetOf_), or null.
+  const Target* TargetOf(const std::vector<int>& targetOf, const TexturedHit& h) const {
     const int k =
-        h.object >= 0 && h.object < int(targetOf->size()) ? (*targetOf)[std::size_t(h.object)] : -1;
+        h.object >= 0 && h.object < int(targetOf.size()) ? targetOf[std::size_t(h.object)] : -1;
     return k < 0 ? nullptr : &targets[std::size_t(k)];
   }
 
@@ -397,7 +396,6 @@ TexturePass::TexturePass(const SceneData& scene, FrameBuffers& frame, int thread
   state->rays = PixelRays(scene.camera, 0, 0, frame.width, frame.height);
   state_ = std::move(state);
   targetOf_ = std::move(targetOf);
-  state_->targetOf = &targetOf_;
 }
 
 TexturePass::~TexturePass() = default;
@@ -405,7 +403,7 @@ TexturePass::~TexturePass() = default;
 bool TexturePass::Colour(const TexturedHit& h) const {
   if (!state_) return true;  // nothing is textured
   const State& s = *state_;
-  const Target* target = s.TargetOf(h);
+  const Target* target = s.TargetOf(targetOf_, h);
   HitPoint at;
   if (!target || !HitAt(s.rays, s.frame.width, h, at)) return true;
   UvHit hit;
@@ -421,7 +419,7 @@ void TexturePass::Finish(const std::vector<TexturedHit>& left) {
   std::vector<Vec3<double>> lo(s.targets.size(), Vec3<double>(Infinity<double>()));
   std::vector<Vec3<double>> hi(s.targets.size(), Vec3<double>(-Infinity<double>()));
   for (const TexturedHit& h : left) {
-    const Target* target = s.TargetOf(h);
+    const Target* target = s.TargetOf(targetOf_, h);
     HitPoint at;
     if (!target || !HitAt(s.rays, s.frame.width, h, at)) continue;
     const std::size_t k = std::size_t(target - s.targets.data());
@@ -436,7 +434,7 @@ void TexturePass::Finish(const std::vector<TexturedHit>& left) {
     for (std::size_t q; (q = next.fetch_add(64)) < left.size();)
       for (std::size_t e = std::min(left.size(), q + 64); q < e; ++q) {
         const TexturedHit& h = left[q];
-        const Target* target = s.TargetOf(h);
+        const Target* target = s.TargetOf(targetOf_, h);
         HitPoint at;
         if (!target || !HitAt(s.rays, s.frame.width, h, at)) continue;
         s.Shade(h, *target, at, target->nearest ? target->nearest->At(at.p, at.n) : UvHit{});
