@@ -203,6 +203,44 @@ void UvLookup::Build(const TextureMesh& mesh) {
 
 void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double> queryHi,
                      const ParallelFor& parallel) {
+  BuildNear(mesh, queryLo, queryHi, nullptr, parallel);
+}
+
+void UvLookup::Build(const TextureMesh& mesh, const std::vector<Vec3<double>>& queries,
+                     const ParallelFor& parallel) {
+  // The box of the finite points; without one, an empty box (a finite one no query is in).
+  Vec3<double> lo(Infinity<double>()), hi(-Infinity<double>());
+  for (const Vec3<double>& p : queries)
+    if (Finite(p)) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  if (!(lo.x <= hi.x)) lo = hi = Vec3<double>(0.0);
+  BuildNear(mesh, lo, hi, &queries, parallel);
+}
+
+bool UvLookup::NearQueries(const std::array<int, 3>& t) const {
+  const int n = int(mesh_->positions.size());
+  for (int k = 0; k < 3; ++k)
+    if (t[k] < 0 || t[k] >= n || !usable_[std::size_t(t[k])]) return false;
+  // The box of its corners' vertex cells: the fine cells the build would give it (its box grown
+  // by near_) lie in it or a cell beside it, which the marks' margin covers.
+  const std::array<int, 3>&a = vertexCell_[std::size_t(t[0])], &b = vertexCell_[std::size_t(t[1])],
+                        &c = vertexCell_[std::size_t(t[2])];
+  int lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = std::min(a[k], std::min(b[k], c[k]));
+    hi[k] = std::max(a[k], std::max(b[k], c[k]));
+  }
+  for (int z = lo[2]; z <= hi[2]; ++z)
+    for (int y = lo[1]; y <= hi[1]; ++y)
+      for (int x = lo[0]; x <= hi[0]; ++x)
+        if (nearQuery_[vertexGrid_.Index(x, y, z)]) return true;
+  return false;
+}
+
+void UvLookup::BuildNear(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double> queryHi,
+                         const std::vector<Vec3<double>>* queries, const ParallelFor& parallel) {
   mesh_ = &mesh;
   Vec3<double> lo, hi;
   const int usableCount = MarkUsable(lo, hi);
@@ -236,9 +274,47 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
     }
   }
 
+  // With point queries, the vertex cells about them. A query at p reads the fine cells within
+  // reach_ − near_ of p and a fine cell more (as the window), and the vertices within radius_ of
+  // p with their normals, which sum the triangles at them. A triangle with a fine cell that a
+  // query reads has a corner's vertex cell within a cell of it, and one at such a vertex has
+  // that vertex's cell: marked when the marks reach a cell and a half beyond both. A triangle
+  // with no marked corner cell is read by no query, and neither is a fine cell in a vertex cell
+  // not marked: both are left out, and what the queries read is the same without them.
+  if (queries) {
+    vertexCell_.resize(mesh.positions.size());
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+      if (!usable_[v]) continue;
+      const CellRange r = vertexGrid_.CellOf(mesh.positions[v]);
+      vertexCell_[v] = {r.lo[0], r.lo[1], r.lo[2]};  // in the grid: it was fitted about them
+    }
+    nearQuery_.assign(vertexGrid_.Count(), 0);
+    const Vec3<double> grow(Max(reach_, radius_) + 1.5 * vertexGrid_.cell);
+    for (const Vec3<double>& p : *queries) {
+      if (!Finite(p)) continue;
+      const CellRange r = vertexGrid_.Cells(p - grow, p + grow);
+      if (r.Empty()) continue;
+      for (int z = r.lo[2]; z <= r.hi[2]; ++z)
+        for (int y = r.lo[1]; y <= r.hi[1]; ++y)
+          std::fill_n(nearQuery_.begin() + std::ptrdiff_t(vertexGrid_.Index(r.lo[0], y, z)),
+                      r.hi[0] - r.lo[0] + 1, char(1));
+    }
+  }
+
+  // Which triangles they may read, in pieces that may run at once.
+  if (queries) {
+    nearTriangle_.resize(mesh.triangles.size());
+    RunPieces(parallel, PieceCount(parallel, mesh.triangles.size()), mesh.triangles.size(),
+              [&](int, std::size_t first, std::size_t last) {
+                for (std::size_t t = first; t < last; ++t)
+                  nearTriangle_[t] = NearQueries(mesh.triangles[t]);
+              });
+  }
+
   // Intact triangles and the area-weighted vertex normals they give, in the mesh's order; then
   // what the queries read of the triangles they may find, in pieces that may run at once.
   for (int index = 0; index < int(mesh.triangles.size()); ++index) {
+    if (queries && !nearTriangle_[std::size_t(index)]) continue;
     Vec3<double> cross;  // twice the area, outward
     if (!Intact(index, cross)) continue;
     const auto& t = mesh.triangles[std::size_t(index)];
@@ -263,7 +339,7 @@ void UvLookup::Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double>
     m = length > 0.0 && IsFinite(length) ? m / length : Vec3<double>(0.0);
   }
   FillVertices();
-  FillTriangles(parallel);
+  FillTriangles(parallel, queries != nullptr);
 }
 
 int UvLookup::MarkUsable(Vec3<double>& lo, Vec3<double>& hi) {
@@ -429,6 +505,9 @@ void UvLookup::ForEachCellOfTriangle(int t, const Visit& visit) const {
   for (int z = r.lo[2]; z <= r.hi[2]; ++z)
     for (int y = r.lo[1]; y <= r.hi[1]; ++y)
       for (int x = r.lo[0]; x <= r.hi[0]; ++x) {
+        // Without a block (a vertex cell no query reads), no list.
+        if (triangleCells_.blockOf[vertexGrid_.Index(x / kSplit, y / kSplit, z / kSplit)] < 0)
+          continue;
         const Vec3<double> c = size * Vec3<double>(x - r.lo[0], y - r.lo[1], z - r.lo[2]);
         if (std::fabs(glm::dot(c, n) - planeAt) > within) continue;
         bool separated = false;
@@ -443,15 +522,17 @@ void UvLookup::ForEachCellOfTriangle(int t, const Visit& visit) const {
       }
 }
 
-void UvLookup::FillTriangles(const ParallelFor& parallel) {
+void UvLookup::FillTriangles(const ParallelFor& parallel, bool marked) {
   // Blocks for the vertex cells the triangles' fine cells fall in, numbered in cell order.
   std::vector<int>& blockOf = triangleCells_.blockOf;
   blockOf.assign(vertexGrid_.Count(), -1);
   for (const CellRange& r : ranges_) {
     for (int z = r.lo[2] / kSplit; z <= r.hi[2] / kSplit; ++z)
       for (int y = r.lo[1] / kSplit; y <= r.hi[1] / kSplit; ++y)
-        for (int x = r.lo[0] / kSplit; x <= r.hi[0] / kSplit; ++x)
-          blockOf[vertexGrid_.Index(x, y, z)] = 0;
+        for (int x = r.lo[0] / kSplit; x <= r.hi[0] / kSplit; ++x) {
+          const std::size_t k = vertexGrid_.Index(x, y, z);
+          if (!marked || nearQuery_[k]) blockOf[k] = 0;
+        }
   }
   int blocks = 0;
   for (int& b : blockOf)

@@ -6,6 +6,7 @@
 // weights under chart, normal and seam guards. Host code; built once per frame and object, then
 // queried per pixel from any number of threads without allocating.
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -67,6 +68,14 @@ class UvLookup {
   void Build(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double> queryHi,
              const ParallelFor& parallel = nullptr);
   void Build(TextureMesh&&, Vec3<double>, Vec3<double>, const ParallelFor& = nullptr) = delete;
+  // The same, for queries at the points `queries` only (with any normal): only the triangles and
+  // vertex normals such a query may read are made, so that a few scattered queries cost one
+  // light pass over the mesh rather than a whole build. At answers bit for bit as after
+  // Build(mesh) at each of the points.
+  void Build(const TextureMesh& mesh, const std::vector<Vec3<double>>& queries,
+             const ParallelFor& parallel = nullptr);
+  void Build(TextureMesh&&, const std::vector<Vec3<double>>&,
+             const ParallelFor& = nullptr) = delete;
 
   // The coordinates at surface point p with unit outward normal n: interpolated on the nearest
   // triangle within 1.5·spacing that faces within 60° of n; else the (1 − d²/R²)² blend,
@@ -179,6 +188,13 @@ class UvLookup {
   }
   template <class Visit>
   void ForEachCellOfTriangle(int t, const Visit& visit) const;
+  // Build's work: for queries in [queryLo, queryHi], and when `queries` is given, only at those
+  // points.
+  void BuildNear(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<double> queryHi,
+                 const std::vector<Vec3<double>>* queries, const ParallelFor& parallel);
+  // Whether mesh triangle t's fine cells lie in a vertex cell marked near a query (false for a
+  // triangle with a corner that is not usable, which is not intact either).
+  bool NearQueries(const std::array<int, 3>& t) const;
   // Marks the usable vertices and the box about them; their number.
   int MarkUsable(Vec3<double>& lo, Vec3<double>& hi);
   // Whether mesh triangle `index` is intact (usable corners of one chart, not degenerate), and
@@ -188,7 +204,9 @@ class UvLookup {
   // the heights, TrianglePlanes and the slack), in pieces that may run at once.
   void FillRecords(const ParallelFor& parallel, bool withPlanes);
   void FillVertices();
-  void FillTriangles(const ParallelFor& parallel);
+  // Lists the kept triangles in their fine cells; when `marked`, only in vertex cells marked near
+  // a point query.
+  void FillTriangles(const ParallelFor& parallel, bool marked);
   void Rasterise(const ParallelFor& parallel);
   double Period(int chart) const;
   bool NormalAgrees(int vertex, Vec3<double> n) const;
@@ -254,6 +272,11 @@ class UvLookup {
   // (fine cell, triangle) pairs, in pieces of consecutive triangles (while building)
   std::vector<std::vector<std::pair<std::uint32_t, int>>> pairs_;
   CellRange window_;                         // the fine cells queries in the query box visit
+  // Per vertex cell, with point queries: whether one of the points comes within
+  // max(reach_, radius_) and a cell of it (while building).
+  std::vector<char> nearQuery_;
+  std::vector<std::array<int, 3>> vertexCell_;  // per usable vertex, with point queries: its cell
+  std::vector<char> nearTriangle_;  // per mesh triangle, with point queries: NearQueries
 
   double reach_ = 0.0, radius_ = 0.0;
   // Vertices by position, in cells about 2·spacing wide; triangles by their boxes grown by near_

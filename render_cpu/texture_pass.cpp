@@ -208,10 +208,10 @@ struct Target {
     }
   }
 
-  // Queries the pixels leave will be at points in [queryLo, queryHi].
-  void BuildNearest(Vec3<double> queryLo, Vec3<double> queryHi, const ParallelFor& parallel) {
+  // Queries the pixels leave will be at `points`.
+  void BuildNearest(const std::vector<Vec3<double>>& points, const ParallelFor& parallel) {
     nearest = Lookups().Take();
-    nearest->Build(textured->mesh, queryLo, queryHi, parallel);
+    nearest->Build(textured->mesh, points, parallel);
   }
 
   ~Target() {
@@ -415,20 +415,19 @@ bool TexturePass::Colour(const TexturedHit& h) const {
 void TexturePass::Finish(const std::vector<TexturedHit>& left) {
   if (!state_ || left.empty()) return;
   State& s = *state_;
-  // The box of their points per target (min and max: the same whatever order they came in).
-  std::vector<Vec3<double>> lo(s.targets.size(), Vec3<double>(Infinity<double>()));
-  std::vector<Vec3<double>> hi(s.targets.size(), Vec3<double>(-Infinity<double>()));
+  // Their points per target: a lookup built for just those (the same whatever order they came
+  // in), which costs far less than one for the mesh when they are few, as they nearly always are
+  // (grazing hits at the silhouette).
+  std::vector<std::vector<Vec3<double>>> points(s.targets.size());
   for (const TexturedHit& h : left) {
     const Target* target = s.TargetOf(targetOf_, h);
     HitPoint at;
     if (!target || !HitAt(s.rays, s.frame.width, h, at)) continue;
-    const std::size_t k = std::size_t(target - s.targets.data());
-    lo[k] = glm::min(lo[k], at.p);  // a NaN coordinate leaves the box as it is
-    hi[k] = glm::max(hi[k], at.p);
+    points[std::size_t(target - s.targets.data())].push_back(at.p);
   }
   const ParallelFor parallel = s.Parallel();
   for (std::size_t k = 0; k < s.targets.size(); ++k)
-    if (lo[k].x <= hi[k].x) s.targets[k].BuildNearest(lo[k], hi[k], parallel);
+    if (!points[k].empty()) s.targets[k].BuildNearest(points[k], parallel);
   std::atomic<std::size_t> next{0};
   OnThreads(ThreadCount(s.threads, left.size() / 64 + 1), [&] {
     for (std::size_t q; (q = next.fetch_add(64)) < left.size();)

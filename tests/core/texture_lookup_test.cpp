@@ -522,6 +522,52 @@ TEST(UvLookup, ParallelBuildAnswersAsASerialOne) {
   }
 }
 
+// A lookup built for scattered points answers as the full one at each of them, by every rule:
+// the nearest triangle, the blend of samples (whose vertex normals sum the triangles at them) and
+// the nearest sample; away from them it has none of the mesh's triangles.
+TEST(UvLookup, PointQueryBuildAnswersAsAFullOneAtItsPoints) {
+  const TextureMesh mesh = UnitSphere();
+  const UvLookup full(mesh);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<Vec3<double>> points, normals;
+  while (points.size() < 90) {
+    const Vec3<double> d(unit(rng), unit(rng), unit(rng));
+    if (glm::length(d) > 1.0 || glm::length(d) < 0.1) continue;
+    const Vec3<double> out = glm::normalize(d);
+    if (out.z < 0.2) continue;  // the upper cap only, spread over it
+    // Off the surface by up to a spacing; the normal along it, tilted 70° (past the triangles'
+    // 60°, within the vertices' 73°) or turned back (past both).
+    const Vec3<double> tangent = glm::normalize(glm::cross(out, Vec3<double>(0.3, 0.5, 0.8)));
+    const int rule = int(points.size() % 3);
+    const double pi = std::acos(-1.0);
+    const double tilt = rule == 0 ? 0.0 : rule == 1 ? 70.0 * pi / 180.0 : pi;
+    points.push_back(out * (1.0 + 0.1 * unit(rng)));
+    normals.push_back(std::cos(tilt) * out + std::sin(tilt) * tangent);
+  }
+  int calls = 0, largest = 0;
+  UvLookup pointed;
+  pointed.Build(mesh, points, Backwards(calls, largest));
+  int bySource[4] = {0, 0, 0, 0};
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const UvHit a = full.At(points[k], normals[k]), b = pointed.At(points[k], normals[k]);
+    ASSERT_EQ(a.source, b.source) << k;
+    EXPECT_EQ(a.uv, b.uv) << k;
+    EXPECT_EQ(a.dUdP, b.dUdP) << k;
+    EXPECT_EQ(a.dVdP, b.dVdP) << k;
+    ++bySource[int(a.source)];
+  }
+  EXPECT_GT(bySource[int(UvSource::Triangle)], 20);
+  EXPECT_GT(bySource[int(UvSource::Samples)], 10);
+  EXPECT_GT(bySource[int(UvSource::Nearest)], 10);
+  EXPECT_EQ(full.At({0, 0, -1}, {0, 0, -1}).source, UvSource::Triangle);
+  EXPECT_NE(pointed.At({0, 0, -1}, {0, 0, -1}).source, UvSource::Triangle);
+  // No point: no triangle anywhere, and no failure.
+  UvLookup none;
+  none.Build(mesh, std::vector<Vec3<double>>{});
+  EXPECT_NE(none.At({0, 0, 1}, {0, 0, 1}).source, UvSource::Triangle);
+}
+
 // The pixel lookup, against ray casts through every triangle of the mesh.
 
 // Where the ray from o along unit d first meets an intact triangle of `mesh` facing back along
