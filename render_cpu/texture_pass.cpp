@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <cstdint>
 #include <exception>
 #include <filesystem>
 #include <functional>
@@ -274,6 +276,96 @@ int ThreadCount(int threads, std::size_t work) {
   return int(std::min(std::size_t(std::max(count, 1)), std::max<std::size_t>(work, 1)));
 }
 
+// Threads kept for the length of a frame's pass, so that each of its parallel steps (the
+// lookups' builds have several) does not start and join threads of its own, at some 50–100 µs
+// each on a small machine. Run lends them to one step at a time, with the caller's thread.
+class ThreadTeam {
+ public:
+  // `count` threads in all, the caller's among them.
+  explicit ThreadTeam(int count) {
+    for (int t = 1; t < count; ++t) helpers_.emplace_back([this] { Serve(); });
+  }
+  ~ThreadTeam() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    for (std::thread& t : helpers_) t.join();
+  }
+  ThreadTeam(const ThreadTeam&) = delete;
+  ThreadTeam& operator=(const ThreadTeam&) = delete;
+
+  // Runs work(k) for every k in [0, pieces), each once, on the team, and returns when all have
+  // run; rethrows the first exception any of them threw.
+  void Run(int pieces, const std::function<void(int)>& work) {
+    if (pieces <= 0) return;
+    if (helpers_.empty() || pieces == 1) {
+      for (int k = 0; k < pieces; ++k) work(k);
+      return;
+    }
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      work_ = &work;
+      pieces_ = pieces;
+      next_.store(0);
+      failure_ = nullptr;
+      ++step_;
+    }
+    wake_.notify_all();
+    Take(work, pieces);
+    // Every piece is taken: no helper joins from now on, and those that joined finish theirs.
+    std::unique_lock<std::mutex> lock(mutex_);
+    work_ = nullptr;
+    done_.wait(lock, [&] { return joined_ == 0; });
+    if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+  }
+
+ private:
+  // Pieces until none is left; an exception is kept for Run, and the other pieces still run.
+  void Take(const std::function<void(int)>& work, int pieces) {
+    for (int k; (k = next_.fetch_add(1)) < pieces;) {
+      try {
+        work(k);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        if (!failure_) failure_ = std::current_exception();
+      }
+    }
+  }
+
+  // A helper joins each step it wakes for while the step is open; one that wakes after the
+  // caller took the last piece has nothing to do.
+  void Serve() {
+    std::uint64_t seen = 0;
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [&] { return stop_ || step_ != seen; });
+      if (stop_) return;
+      seen = step_;
+      if (!work_) continue;
+      const std::function<void(int)>& work = *work_;
+      const int pieces = pieces_;
+      ++joined_;
+      lock.unlock();
+      Take(work, pieces);
+      lock.lock();
+      if (--joined_ == 0) done_.notify_one();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  const std::function<void(int)>* work_ = nullptr;  // the open step's, while it is open
+  int pieces_ = 0;
+  std::atomic<int> next_{0};  // the open step's next piece
+  int joined_ = 0;            // helpers working on the step
+  std::uint64_t step_ = 0;    // steps so far
+  bool stop_ = false;
+  std::exception_ptr failure_;
+  std::vector<std::thread> helpers_;
+};
+
 void CheckSize(std::size_t size, std::size_t expected, const char* name) {
   if (size != expected)
     throw ValueError(std::string("texture pass: the frame's ") + name + " buffer holds " +
@@ -291,9 +383,12 @@ struct TexturePass::State {
   int threads;
   std::vector<Target> targets;
   PixelRays rays;
+  // The pass's threads, for its builds and its end (mutable: lending them changes nothing the
+  // pass computes).
+  mutable ThreadTeam team;
 
   State(const SceneData& s, FrameBuffers& f, bool u, int t)
-      : scene(s), frame(f), uv(u), threads(t) {}
+      : scene(s), frame(f), uv(u), threads(t), team(ThreadCount(t, std::size_t(-1))) {}
 
   // The target of a hit's object by the pass's table (TexturePass::targetOf_), or null.
   const Target* TargetOf(const std::vector<int>& targetOf, const TexturedHit& h) const {
@@ -335,12 +430,7 @@ struct TexturePass::State {
 
   // The pass's threads, lent to a lookup's build.
   ParallelFor Parallel() const {
-    return [threads = threads](int pieces, const std::function<void(int)>& work) {
-      std::atomic<int> nextPiece{0};
-      OnThreads(ThreadCount(threads, std::size_t(std::max(pieces, 0))), [&] {
-        for (int k; (k = nextPiece.fetch_add(1)) < pieces;) work(k);
-      });
-    };
+    return [this](int pieces, const std::function<void(int)>& work) { team.Run(pieces, work); };
   }
 };
 
@@ -428,16 +518,14 @@ void TexturePass::Finish(const std::vector<TexturedHit>& left) {
   const ParallelFor parallel = s.Parallel();
   for (std::size_t k = 0; k < s.targets.size(); ++k)
     if (!points[k].empty()) s.targets[k].BuildNearest(points[k], parallel);
-  std::atomic<std::size_t> next{0};
-  OnThreads(ThreadCount(s.threads, left.size() / 64 + 1), [&] {
-    for (std::size_t q; (q = next.fetch_add(64)) < left.size();)
-      for (std::size_t e = std::min(left.size(), q + 64); q < e; ++q) {
-        const TexturedHit& h = left[q];
-        const Target* target = s.TargetOf(targetOf_, h);
-        HitPoint at;
-        if (!target || !HitAt(s.rays, s.frame.width, h, at)) continue;
-        s.Shade(h, *target, at, target->nearest ? target->nearest->At(at.p, at.n) : UvHit{});
-      }
+  s.team.Run(int((left.size() + 63) / 64), [&](int piece) {
+    for (std::size_t q = std::size_t(piece) * 64, e = std::min(left.size(), q + 64); q < e; ++q) {
+      const TexturedHit& h = left[q];
+      const Target* target = s.TargetOf(targetOf_, h);
+      HitPoint at;
+      if (!target || !HitAt(s.rays, s.frame.width, h, at)) continue;
+      s.Shade(h, *target, at, target->nearest ? target->nearest->At(at.p, at.n) : UvHit{});
+    }
   });
 }
 
