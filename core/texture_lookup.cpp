@@ -299,10 +299,7 @@ void UvLookup::BuildNear(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<dou
           std::fill_n(nearQuery_.begin() + std::ptrdiff_t(vertexGrid_.Index(r.lo[0], y, z)),
                       r.hi[0] - r.lo[0] + 1, char(1));
     }
-  }
-
-  // Which triangles they may read, in pieces that may run at once.
-  if (queries) {
+    // Which triangles they may read, in pieces that may run at once.
     nearTriangle_.resize(mesh.triangles.size());
     RunPieces(parallel, PieceCount(parallel, mesh.triangles.size()), mesh.triangles.size(),
               [&](int, std::size_t first, std::size_t last) {

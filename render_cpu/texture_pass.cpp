@@ -248,32 +248,9 @@ bool HitAt(const PixelRays& rays, int width, const TexturedHit& hit, HitPoint& a
   return true;
 }
 
-// Runs `work` on `count` threads (the caller's among them) and rethrows the first exception any
-// of them threw.
-template <class Work>
-void OnThreads(int count, const Work& work) {
-  std::mutex mutex;
-  std::exception_ptr failure;
-  auto guarded = [&] {
-    try {
-      work();
-    } catch (...) {
-      const std::lock_guard<std::mutex> lock(mutex);
-      if (!failure) failure = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < count; ++t) pool.emplace_back(guarded);
-  guarded();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-}
-
-// Threads for `work` pieces: `threads` as RenderSettings::threads (0: the machine's), at most
-// one a piece, at least one.
-int ThreadCount(int threads, std::size_t work) {
-  const int count = threads > 0 ? threads : int(std::thread::hardware_concurrency());
-  return int(std::min(std::size_t(std::max(count, 1)), std::max<std::size_t>(work, 1)));
+// The threads of `threads` as RenderSettings::threads gives it (0: the machine's), at least one.
+int ThreadCount(int threads) {
+  return std::max(threads > 0 ? threads : int(std::thread::hardware_concurrency()), 1);
 }
 
 // Threads kept for the length of a frame's pass, so that each of its parallel steps (the
@@ -380,15 +357,14 @@ struct TexturePass::State {
   const SceneData& scene;
   FrameBuffers& frame;
   bool uv;
-  int threads;
   std::vector<Target> targets;
   PixelRays rays;
-  // The pass's threads, for its builds and its end (mutable: lending them changes nothing the
+  // The pass's threads, for its builds and its hits (mutable: lending them changes nothing the
   // pass computes).
   mutable ThreadTeam team;
 
-  State(const SceneData& s, FrameBuffers& f, bool u, int t)
-      : scene(s), frame(f), uv(u), threads(t), team(ThreadCount(t, std::size_t(-1))) {}
+  State(const SceneData& s, FrameBuffers& f, bool u, int threads)
+      : scene(s), frame(f), uv(u), team(ThreadCount(threads)) {}
 
   // The target of a hit's object by the pass's table (TexturePass::targetOf_), or null.
   const Target* TargetOf(const std::vector<int>& targetOf, const TexturedHit& h) const {
@@ -502,6 +478,23 @@ bool TexturePass::Colour(const TexturedHit& h) const {
   return true;
 }
 
+void TexturePass::ColourAll(const std::vector<TexturedHit>& hits) {
+  if (!state_) return;
+  // Hits a thread takes at a time; the few the pixels' lookups leave, gathered for Finish.
+  const int chunks = int((hits.size() + kHitsPerChunk - 1) / kHitsPerChunk);
+  std::mutex mutex;
+  std::vector<TexturedHit> left;
+  state_->team.Run(chunks, [&](int chunk) {
+    const std::size_t end = std::min(hits.size(), std::size_t(chunk + 1) * kHitsPerChunk);
+    for (std::size_t h = std::size_t(chunk) * kHitsPerChunk; h < end; ++h)
+      if (!Colour(hits[h])) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        left.push_back(hits[h]);
+      }
+  });
+  Finish(left);
+}
+
 void TexturePass::Finish(const std::vector<TexturedHit>& left) {
   if (!state_ || left.empty()) return;
   State& s = *state_;
@@ -539,22 +532,7 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits, F
       throw ValueError("texture pass: a hit at pixel " + std::to_string(h.pixel) +
                        " is beyond the frame's " + std::to_string(pixels));
   TexturePass pass(scene, frame, threads, uv);
-  // Hits a thread takes at a time, the ones the pixels' lookups leave kept per thread.
-  const int chunks = int((hits.size() + kHitsPerChunk - 1) / kHitsPerChunk);
-  std::mutex mutex;
-  std::vector<TexturedHit> left;
-  std::atomic<int> next{0};
-  OnThreads(ThreadCount(threads, std::size_t(chunks)), [&] {
-    std::vector<TexturedHit> mine;
-    for (int chunk; (chunk = next.fetch_add(1)) < chunks;) {
-      const std::size_t end = std::min(hits.size(), std::size_t(chunk + 1) * kHitsPerChunk);
-      for (std::size_t h = std::size_t(chunk) * kHitsPerChunk; h < end; ++h)
-        if (!pass.Colour(hits[h])) mine.push_back(hits[h]);
-    }
-    const std::lock_guard<std::mutex> lock(mutex);
-    left.insert(left.end(), mine.begin(), mine.end());
-  });
-  pass.Finish(left);
+  pass.ColourAll(hits);
 }
 
 std::vector<char> TexturedObjects(const SceneData& scene) {

@@ -64,7 +64,7 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
 
 // The pass as RenderFrame runs it, tile by tile as the tiles render: a tile's textured pixels
 // are coloured once its geometry is done, while they are still in the cache. TextureHits is a
-// TexturePass, Colour for every hit and Finish for those it leaves.
+// TexturePass and ColourAll.
 class TexturePass {
  public:
   // Checks the scene and `frame` (its rgba) as ApplyTextures does and throws as it does, reads
@@ -87,6 +87,8 @@ class TexturePass {
   bool Colour(const TexturedHit& hit) const;
   // Colours the hits Colour returned false for, in any order.
   void Finish(const std::vector<TexturedHit>& left);
+  // Colour for every hit, on the pass's threads, then Finish for those it leaves.
+  void ColourAll(const std::vector<TexturedHit>& hits);
 
  private:
   struct State;
