@@ -18,6 +18,8 @@ constexpr std::size_t kBuildPieces = 32;
 // The rasterisation tests every pixel of a triangle's bounds, row by row, when they span fewer
 // columns than this: fewer operations than finding each row's span first.
 constexpr int kNarrowColumns = 8;
+// Point queries up to this many are each tested against the triangles the marks leave.
+constexpr std::size_t kFewPoints = 64;
 
 // Face normals within 60° of the query's, vertex normals within about 73°: the guards that keep
 // the far side of a thin sheet from lending its coordinates.
@@ -299,12 +301,35 @@ void UvLookup::BuildNear(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<dou
           std::fill_n(nearQuery_.begin() + std::ptrdiff_t(vertexGrid_.Index(r.lo[0], y, z)),
                       r.hi[0] - r.lo[0] + 1, char(1));
     }
-    // Which triangles they may read, in pieces that may run at once.
+    // Which triangles they may read, in pieces that may run at once. The marks' cells are wide;
+    // when the points are few, a triangle must also have its box within `within` of one of
+    // them. A fine cell a query reads lies within reach_ − near_ of it, one listing the triangle
+    // within near_ of its box, so that the two are within reach_ and a fine cell (a second for
+    // rounding); a vertex whose normal it reads is in the triangle's box and within radius_.
+    std::vector<Vec3<double>> few;
+    if (queries->size() <= kFewPoints)
+      for (const Vec3<double>& p : *queries)
+        if (Finite(p)) few.push_back(p);
+    const double within = Max(reach_, radius_) + 2.0 * vertexGrid_.cell / kSplit;
+    auto reaches = [&](const std::array<int, 3>& t) {
+      const Vec3<double> a = mesh.positions[std::size_t(t[0])],
+                         b = mesh.positions[std::size_t(t[1])],
+                         c = mesh.positions[std::size_t(t[2])];
+      const Vec3<double> lo = glm::min(a, glm::min(b, c)) - Vec3<double>(within),
+                         hi = glm::max(a, glm::max(b, c)) + Vec3<double>(within);
+      for (const Vec3<double>& p : few)
+        if (p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z && p.z <= hi.z)
+          return true;
+      return false;
+    };
+    const bool exact = queries->size() <= kFewPoints;
     nearTriangle_.resize(mesh.triangles.size());
     RunPieces(parallel, PieceCount(parallel, mesh.triangles.size()), mesh.triangles.size(),
               [&](int, std::size_t first, std::size_t last) {
-                for (std::size_t t = first; t < last; ++t)
-                  nearTriangle_[t] = NearQueries(mesh.triangles[t]);
+                for (std::size_t t = first; t < last; ++t) {
+                  const std::array<int, 3>& tri = mesh.triangles[t];
+                  nearTriangle_[t] = NearQueries(tri) && (!exact || reaches(tri));
+                }
               });
   }
 

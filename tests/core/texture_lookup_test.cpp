@@ -545,23 +545,28 @@ TEST(UvLookup, PointQueryBuildAnswersAsAFullOneAtItsPoints) {
     points.push_back(out * (1.0 + 0.1 * unit(rng)));
     normals.push_back(std::cos(tilt) * out + std::sin(tilt) * tangent);
   }
-  int calls = 0, largest = 0;
-  UvLookup pointed;
-  pointed.Build(mesh, points, Backwards(calls, largest));
-  int bySource[4] = {0, 0, 0, 0};
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const UvHit a = full.At(points[k], normals[k]), b = pointed.At(points[k], normals[k]);
-    ASSERT_EQ(a.source, b.source) << k;
-    EXPECT_EQ(a.uv, b.uv) << k;
-    EXPECT_EQ(a.dUdP, b.dUdP) << k;
-    EXPECT_EQ(a.dVdP, b.dVdP) << k;
-    ++bySource[int(a.source)];
+  // All 90 (the marks alone choose the triangles), and the first 45 (few enough for each
+  // triangle to be tested against every point as well).
+  for (const std::size_t count : {std::size_t(90), std::size_t(45)}) {
+    const std::vector<Vec3<double>> some(points.begin(), points.begin() + std::ptrdiff_t(count));
+    int calls = 0, largest = 0;
+    UvLookup pointed;
+    pointed.Build(mesh, some, Backwards(calls, largest));
+    int bySource[4] = {0, 0, 0, 0};
+    for (std::size_t k = 0; k < count; ++k) {
+      const UvHit a = full.At(points[k], normals[k]), b = pointed.At(points[k], normals[k]);
+      ASSERT_EQ(a.source, b.source) << count << " points, " << k;
+      EXPECT_EQ(a.uv, b.uv) << count << " points, " << k;
+      EXPECT_EQ(a.dUdP, b.dUdP) << count << " points, " << k;
+      EXPECT_EQ(a.dVdP, b.dVdP) << count << " points, " << k;
+      ++bySource[int(a.source)];
+    }
+    EXPECT_GT(bySource[int(UvSource::Triangle)], 10);
+    EXPECT_GT(bySource[int(UvSource::Samples)], 5);
+    EXPECT_GT(bySource[int(UvSource::Nearest)], 5);
+    EXPECT_EQ(full.At({0, 0, -1}, {0, 0, -1}).source, UvSource::Triangle);
+    EXPECT_NE(pointed.At({0, 0, -1}, {0, 0, -1}).source, UvSource::Triangle);
   }
-  EXPECT_GT(bySource[int(UvSource::Triangle)], 20);
-  EXPECT_GT(bySource[int(UvSource::Samples)], 10);
-  EXPECT_GT(bySource[int(UvSource::Nearest)], 10);
-  EXPECT_EQ(full.At({0, 0, -1}, {0, 0, -1}).source, UvSource::Triangle);
-  EXPECT_NE(pointed.At({0, 0, -1}, {0, 0, -1}).source, UvSource::Triangle);
   // No point: no triangle anywhere, and no failure.
   UvLookup none;
   none.Build(mesh, std::vector<Vec3<double>>{});
