@@ -9,7 +9,8 @@
 // it settles), and UvLookup::Build over each textured object's whole mesh and UvLookup::At for
 // every textured pixel (what the pass asks about the rest).
 // Usage: texture_bench [--size WxH] [--threads N] [--repeat N] [--frame F] [CLIP]
-// CLIP defaults to clips/textured_mercury.yaml, the frame to the clip's first. Each configuration
+// CLIP defaults to clips/textured_mercury.yaml, the frame to the clip's first, the size to the
+// clip's own. Each configuration
 // is run once to warm up (the first also reads the image textures), then N times.
 #include <algorithm>
 #include <chrono>
@@ -33,7 +34,7 @@
 namespace {
 
 struct Options {
-  int width = 1920, height = 1080, repeat = 5, threads = 0;
+  int width = 0, height = 0, repeat = 5, threads = 0;  // 0 × 0: the clip's own size
   bool frameGiven = false;
   int frame = 0;
   std::string clip = "clips/textured_mercury.yaml";
@@ -199,8 +200,9 @@ int main(int argc, char** argv) {
 
     const char* name = std::strrchr(opt.clip.c_str(), '/');
     name = name ? name + 1 : opt.clip.c_str();
-    std::printf("clip %s, frame %d, %dx%d, threads %d, median of %d (advection to the frame: %.0f ms)\n",
-                name, frame, opt.width, opt.height, opt.threads, opt.repeat, advanceMs);
+    std::printf(
+        "clip %s, frame %d, %dx%d, threads %d, median of %d (advection to the frame: %.0f ms)\n",
+        name, frame, sized.width, sized.height, opt.threads, opt.repeat, advanceMs);
     std::printf("  textured pixels   %zu of %zu hit (%zu samples)\n", texturedPixels, hitPixels,
                 samples);
     std::printf("  RenderFrame, textures removed   %9.2f ms\n", bareMs);

@@ -41,8 +41,8 @@ std::vector<char> TexturedObjects(const SceneData& scene);
 // object ids; the RGBA of textured pixels (Colourable ones) is replaced (alpha 1) and, when `uv`,
 // the uv buffer filled (2 per pixel: u wrapped into [0, period), v; 0 where no textured object
 // was hit). A pixel's coordinates are UvLookup::AtPixel's, on a lookup built for the pixels
-// the object's hits cover; where that settles nothing, UvLookup::At's, on a lookup built for the
-// box of those hits' points. A textured pixel is shaded with the object's material, its colour
+// the object's hits cover; where that settles nothing, UvLookup::At's, on a lookup built for
+// those hits' points. A textured pixel is shaded with the object's material, its colour
 // replaced by the texture's linear RGB; by the material's own where the samples give no
 // coordinates. Image
 // textures are read once per process through OpenImageIO's TextureSystem (again when the file
