@@ -10,8 +10,8 @@
 // every textured pixel (what the pass asks about the rest).
 // Usage: texture_bench [--size WxH] [--threads N] [--repeat N] [--frame F] [CLIP]
 // CLIP defaults to clips/textured_mercury.yaml, the frame to the clip's first, the size to the
-// clip's own. Each configuration
-// is run once to warm up (the first also reads the image textures), then N times.
+// clip's own. Each configuration is run once to warm up (the first also reads the image
+// textures), then N times.
 #include <algorithm>
 #include <chrono>
 #include <cstdint>

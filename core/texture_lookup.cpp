@@ -306,8 +306,9 @@ void UvLookup::BuildNear(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<dou
     // them. A fine cell a query reads lies within reach_ − near_ of it, one listing the triangle
     // within near_ of its box, so that the two are within reach_ and a fine cell (a second for
     // rounding); a vertex whose normal it reads is in the triangle's box and within radius_.
+    const bool exact = queries->size() <= kFewPoints;
     std::vector<Vec3<double>> few;
-    if (queries->size() <= kFewPoints)
+    if (exact)
       for (const Vec3<double>& p : *queries)
         if (Finite(p)) few.push_back(p);
     const double within = Max(reach_, radius_) + 2.0 * vertexGrid_.cell / kSplit;
@@ -322,7 +323,6 @@ void UvLookup::BuildNear(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<dou
           return true;
       return false;
     };
-    const bool exact = queries->size() <= kFewPoints;
     nearTriangle_.resize(mesh.triangles.size());
     RunPieces(parallel, PieceCount(parallel, mesh.triangles.size()), mesh.triangles.size(),
               [&](int, std::size_t first, std::size_t last) {

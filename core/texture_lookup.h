@@ -273,7 +273,7 @@ class UvLookup {
   std::vector<std::vector<std::pair<std::uint32_t, int>>> pairs_;
   CellRange window_;                         // the fine cells queries in the query box visit
   // Per vertex cell, with point queries: whether one of the points comes within
-  // max(reach_, radius_) and a cell of it (while building).
+  // max(reach_, radius_) and a cell and a half of it (while building).
   std::vector<char> nearQuery_;
   std::vector<std::array<int, 3>> vertexCell_;  // per usable vertex, with point queries: its cell
   std::vector<char> nearTriangle_;  // per mesh triangle, with point queries: NearQueries

@@ -511,8 +511,11 @@ void TexturePass::Finish(const std::vector<TexturedHit>& left) {
   const ParallelFor parallel = s.Parallel();
   for (std::size_t k = 0; k < s.targets.size(); ++k)
     if (!points[k].empty()) s.targets[k].BuildNearest(points[k], parallel);
-  s.team.Run(int((left.size() + 63) / 64), [&](int piece) {
-    for (std::size_t q = std::size_t(piece) * 64, e = std::min(left.size(), q + 64); q < e; ++q) {
+  constexpr std::size_t kLeftPerPiece = 64;
+  s.team.Run(int((left.size() + kLeftPerPiece - 1) / kLeftPerPiece), [&](int piece) {
+    for (std::size_t q = std::size_t(piece) * kLeftPerPiece,
+                     e = std::min(left.size(), q + kLeftPerPiece);
+         q < e; ++q) {
       const TexturedHit& h = left[q];
       const Target* target = s.TargetOf(targetOf_, h);
       HitPoint at;

@@ -552,6 +552,7 @@ TEST(UvLookup, PointQueryBuildAnswersAsAFullOneAtItsPoints) {
     int calls = 0, largest = 0;
     UvLookup pointed;
     pointed.Build(mesh, some, Backwards(calls, largest));
+    EXPECT_GE(calls, 1);  // its pieces ran on the threads it was lent
     int bySource[4] = {0, 0, 0, 0};
     for (std::size_t k = 0; k < count; ++k) {
       const UvHit a = full.At(points[k], normals[k]), b = pointed.At(points[k], normals[k]);
