@@ -455,38 +455,6 @@ void MoveRange(const MotionContext& m, SampleSet& s, size_t begin, size_t end) {
 inline int Next(int e) { return e == 2 ? 0 : e + 1; }
 inline int Prev(int e) { return e == 0 ? 2 : e - 1; }
 
-// Pairs each half-edge with the one running the other way along the same edge; an edge that is
-// not shared by exactly two oppositely oriented triangles is a boundary on every side.
-std::vector<int> BuildTwins(const std::vector<std::array<int, 3>>& triangles) {
-  struct HalfEdge {
-    int lo, hi, h;
-  };
-  std::vector<HalfEdge> all;
-  all.reserve(triangles.size() * 3);
-  for (size_t t = 0; t < triangles.size(); ++t)
-    for (int e = 0; e < 3; ++e) {
-      const int a = triangles[t][e], b = triangles[t][Next(e)];
-      all.push_back({Min(a, b), Max(a, b), int(3 * t + e)});
-    }
-  std::sort(all.begin(), all.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.lo != y.lo ? x.lo < y.lo : x.hi != y.hi ? x.hi < y.hi : x.h < y.h;
-  });
-  std::vector<int> twins(all.size(), -1);
-  for (size_t i = 0; i < all.size();) {
-    size_t j = i;
-    while (j < all.size() && all[j].lo == all[i].lo && all[j].hi == all[i].hi) ++j;
-    if (j - i == 2) {
-      const int h0 = all[i].h, h1 = all[i + 1].h;
-      if (triangles[h0 / 3][h0 % 3] != triangles[h1 / 3][h1 % 3]) {  // opposite directions
-        twins[h0] = h1;
-        twins[h1] = h0;
-      }
-    }
-    i = j;
-  }
-  return twins;
-}
-
 // An edge to look at: half-edge h from a to b, and its squared length (or, for a flip, how far it
 // is from Delaunay).
 struct EdgeCandidate {
@@ -1209,7 +1177,7 @@ Advection::Advection(const AdvectionFrame& first, const ChartSpec& spec,
     samples_.velocity.assign(m, V3(0.0));
   };
   ResetAttributes();
-  twins_ = BuildTwins(samples_.triangles);
+  twins_ = HalfEdgeTwins(samples_.triangles);
   // To a fixed point, so that the first frame that does not move anything changes nothing.
   for (int round = 0; round < 16 && MaintainMesh(first, 64); ++round) {
   }
@@ -1316,13 +1284,15 @@ Vec2<double> MidpointUv(Vec2<double> a, Vec2<double> b, double uPeriod) {
   return m;
 }
 
-TextureMesh ToTextureMesh(const SampleSet& samples, const Affine& worldFromLocal, double spacing) {
+TextureMesh ToTextureMesh(const SampleSet& samples, const std::vector<int>& twins,
+                          const Affine& worldFromLocal, double spacing) {
   TextureMesh mesh;
   mesh.positions.reserve(samples.positions.size());
   for (const V3& p : samples.positions) mesh.positions.push_back(worldFromLocal(p));
   mesh.uvs = samples.uvs;
   mesh.charts = samples.charts;
   mesh.triangles = samples.triangles;
+  if (twins.size() == 3 * samples.triangles.size()) mesh.twins = twins;
   for (const Chart& c : samples.chartList) mesh.uPeriods.push_back(c.UPeriod());
   mesh.spacing = spacing * std::cbrt(Abs(glm::determinant(worldFromLocal.linear)));
   return mesh;

@@ -133,6 +133,8 @@ class Advection {
   void Step(const AdvectionFrame& next);
 
   const SampleSet& Samples() const { return samples_; }
+  // Per half-edge of Samples().triangles, its twin (TextureMesh::twins).
+  const std::vector<int>& Twins() const { return twins_; }
   int FramesAdvanced() const { return frames_; }
   const MeshEdits& LastEdits() const { return lastEdits_; }  // of the last Step; none before
 
@@ -175,7 +177,10 @@ double SurfaceDistance(const AdvectionFrame& frame, Vec3<double> x);
 // into [0, uPeriod). Coordinates on either side of a seam (0.99 and 0.01) give 0, not 0.5.
 Vec2<double> MidpointUv(Vec2<double> a, Vec2<double> b, double uPeriod);
 
-// The samples mapped to world coordinates by the object's transform, as the renderer reads them.
-TextureMesh ToTextureMesh(const SampleSet& samples, const Affine& worldFromLocal, double spacing);
+// The samples mapped to world coordinates by the object's transform, as the renderer reads them,
+// with the twins of their triangles' half-edges (Advection::Twins; left out when they do not
+// match the triangles).
+TextureMesh ToTextureMesh(const SampleSet& samples, const std::vector<int>& twins,
+                          const Affine& worldFromLocal, double spacing);
 
 }  // namespace fm

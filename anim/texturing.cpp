@@ -243,7 +243,8 @@ void ClipTextures::Attach(const SceneDesc& desc, SceneData& scene) const {
     TexturedObject t;
     t.object = o->sceneIndex;
     t.source = od.texture->source;
-    t.mesh = ToTextureMesh(o->advection.Samples(), AffineFromTransform(od.transform), o->spacing);
+    t.mesh = ToTextureMesh(o->advection.Samples(), o->advection.Twins(),
+                           AffineFromTransform(od.transform), o->spacing);
     scene.textured.push_back(std::move(t));
   }
 }

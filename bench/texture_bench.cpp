@@ -5,9 +5,10 @@
 // textured pixel count, and a hash of the textured frame's RGBA and of the pass's UV (equal
 // hashes: the same bits). RenderFrame is timed as a video frame gets it, with no AOV.
 // Then, on one thread, the lookups' own share: UvLookup::BuildForPixels over the textured pixels'
-// bounds and UvLookup::AtPixel for every textured pixel (what the pass asks first, and how many
-// it settles), and UvLookup::Build over each textured object's whole mesh and UvLookup::At for
-// every textured pixel (what the pass asks about the rest).
+// bounds and UvLookup::AtPixel for every textured pixel of a lookup just built (what the pass
+// asks first, and how many it settles; the build's median taken out), and UvLookup::Build over
+// each textured object's whole mesh and UvLookup::At for every textured pixel (what the pass asks
+// about the rest).
 // Usage: texture_bench [--size WxH] [--threads N] [--repeat N] [--frame F] [CLIP]
 // CLIP defaults to clips/textured_mercury.yaml, the frame to the clip's first, the size to the
 // clip's own. Each configuration is run once to warm up (the first also reads the image
@@ -189,14 +190,24 @@ int main(int argc, char** argv) {
         pixelLookups[k].BuildForPixels(textured.textured[k].mesh, sized.camera, lo[0], lo[1],
                                        hi[0] + 1, hi[1] + 1);
     });
+    // Built afresh each time: the lookup makes a triangle's records and a seed square's start
+    // when a pixel first needs them, so the queries of a lookup asked before would cost less.
     std::size_t settled = 0;
-    const double pixelMs = MedianMs(opt.repeat, [&] {
-      settled = 0;
-      fm::UvHit hit;
-      for (std::size_t q = 0; q < queries.size(); ++q)
-        settled += pixelLookups[std::size_t(lookupOf[std::size_t(queryObject[q])])].AtPixel(
-            queryPixel[q].first, queryPixel[q].second, queries[q].first, queries[q].second, hit);
-    });
+    const double pixelMs =
+        MedianMs(opt.repeat,
+                 [&] {
+                   for (std::size_t k = 0; k < pixelLookups.size(); ++k)
+                     pixelLookups[k].BuildForPixels(textured.textured[k].mesh, sized.camera, lo[0],
+                                                    lo[1], hi[0] + 1, hi[1] + 1);
+                   settled = 0;
+                   fm::UvHit hit;
+                   for (std::size_t q = 0; q < queries.size(); ++q)
+                     settled +=
+                         pixelLookups[std::size_t(lookupOf[std::size_t(queryObject[q])])].AtPixel(
+                             queryPixel[q].first, queryPixel[q].second, queries[q].first,
+                             queries[q].second, hit);
+                 }) -
+        pixelBuildMs;
 
     const char* name = std::strrchr(opt.clip.c_str(), '/');
     name = name ? name + 1 : opt.clip.c_str();

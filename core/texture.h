@@ -86,8 +86,17 @@ struct TextureMesh {
   std::vector<int> charts;          // per vertex
   std::vector<double> uPeriods;     // per chart: Chart::UPeriod
   std::vector<std::array<int, 3>> triangles;
+  // Per half-edge 3 t + e (triangle t's edge from corner e to corner e + 1): the half-edge of the
+  // other triangle along it (HalfEdgeTwins), or −1 on a border. Empty when not known: a lookup
+  // then pairs them itself.
+  std::vector<int> twins;
   double spacing = 0.0;             // the seeding spacing, in world units
 };
+
+// Pairs each half-edge of `triangles` with the one running the other way along the same edge;
+// an edge that is not shared by exactly two oppositely oriented triangles is a border on every
+// side (−1).
+std::vector<int> HalfEdgeTwins(const std::vector<std::array<int, 3>>& triangles);
 
 // What colours a textured object: an image (read through OpenImageIO's TextureSystem, filtered
 // by MipTexture; wrapping in u, clamped in v on a sphere's chart), or a checker of `checks` squares per unit of u and v.

@@ -310,6 +310,8 @@ TEST(Advection, SmoothFourfoldStretchRefinesAndStaysClosed) {
   EXPECT_GT(s.positions.size(), seeded * 11 / 10);
   EXPECT_LE(MaxEdge(s), 2.0 * spacing);
   EXPECT_EQ(ExpectClosedAndOriented(s), 2);
+  // The twins kept through the splits and flips pair the edges as a fresh pairing does.
+  EXPECT_EQ(adv.Twins(), HalfEdgeTwins(s.triangles));
   std::vector<char> used(s.positions.size(), 0);
   for (const auto& t : s.triangles)
     for (int v : t) used[size_t(v)] = 1;
@@ -362,6 +364,7 @@ TEST(Advection, SuddenStretchTearsButKeepsTheSamples) {
   for (const auto& t : s.triangles)
     for (int e = 0; e < 3; ++e) ++edges[std::minmax(t[e], t[(e + 1) % 3])];
   EXPECT_GT(std::count_if(edges.begin(), edges.end(), [](auto& e) { return e.second == 1; }), 10);
+  EXPECT_EQ(adv.Twins(), HalfEdgeTwins(s.triangles));  // the torn edges are borders
   EXPECT_LT(MaxSurfaceDistance(Stretched(10.0), s), StepTolerance(Stretched(10.0)));
   // Samples left in no triangle stay, unless they crowd another one.
   std::vector<char> used(s.positions.size(), 0);
@@ -413,6 +416,7 @@ TEST(Advection, CompressionMergesSamples) {
   const SampleSet& s = adv.Samples();
   EXPECT_LT(s.positions.size(), seeded * 4 / 5);  // the area is 0.55 times the sphere's
   EXPECT_EQ(ExpectClosedAndOriented(s), 2);
+  EXPECT_EQ(adv.Twins(), HalfEdgeTwins(s.triangles));  // kept through the merges
   EXPECT_LT(MaxSurfaceDistance(Squashed(0.2), s), StepTolerance(Squashed(0.2)));
   // Merged samples keep the coordinates they were seeded with: the chart's at the unsquashed
   // position.
@@ -648,12 +652,15 @@ TEST(Advection, TextureMeshIsInWorldUnits) {
   const AdvectionFrame f = Frame(Blob(), {});
   const Advection adv(f, SphericalChart(), Settings(0.1));
   const Affine worldFromLocal = AffineFromTrs(V(5.0, 0.0, -1.0), V(10.0, 20.0, 30.0), V(2.0));
-  const TextureMesh mesh = ToTextureMesh(adv.Samples(), worldFromLocal, 0.1);
+  const TextureMesh mesh = ToTextureMesh(adv.Samples(), adv.Twins(), worldFromLocal, 0.1);
   EXPECT_NEAR(mesh.spacing, 0.2, 1e-15);
   ASSERT_EQ(mesh.positions.size(), adv.Samples().positions.size());
   EXPECT_EQ(mesh.positions[7], worldFromLocal(adv.Samples().positions[7]));
   EXPECT_EQ(mesh.uvs, adv.Samples().uvs);
   EXPECT_EQ(mesh.triangles, adv.Samples().triangles);
+  // The twins come along, and pair the triangles' edges as a fresh pairing does.
+  EXPECT_EQ(mesh.twins, HalfEdgeTwins(mesh.triangles));
+  EXPECT_EQ(mesh.twins.size(), 3 * mesh.triangles.size());
   EXPECT_EQ(mesh.uPeriods, std::vector<double>{1.0});
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <random>
 #include <thread>
 
@@ -56,6 +57,50 @@ TextureMesh UnitSphere() {
     mesh.charts.push_back(0);
   }
   mesh.triangles = sphere.triangles;
+  return mesh;
+}
+
+// The unit sphere as an icosahedron subdivided four times (edges of about 0.066, the spacing
+// given), in the same chart: a closed mesh without the degenerate triangles marching tetrahedra
+// leave, whose every edge two triangles share.
+TextureMesh IcoSphere() {
+  const double g = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Vec3<double>> v = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0},
+                                 {0, -1, g}, {0, 1, g}, {0, -1, -g}, {0, 1, -g},
+                                 {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                       {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                       {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                       {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for (Vec3<double>& p : v) p = glm::normalize(p);
+  for (int level = 0; level < 4; ++level) {
+    std::map<std::pair<int, int>, int> middle;
+    auto mid = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      const auto found = middle.find(key);
+      if (found != middle.end()) return found->second;
+      v.push_back(glm::normalize(v[std::size_t(a)] + v[std::size_t(b)]));
+      return middle[key] = int(v.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> finer;
+    for (const auto& t : f) {
+      const int ab = mid(t[0], t[1]), bc = mid(t[1], t[2]), ca = mid(t[2], t[0]);
+      finer.push_back({t[0], ab, ca});
+      finer.push_back({t[1], bc, ab});
+      finer.push_back({t[2], ca, bc});
+      finer.push_back({ab, bc, ca});
+    }
+    f = std::move(finer);
+  }
+  TextureMesh mesh;
+  mesh.spacing = 0.066;
+  mesh.uPeriods = {Chart{}.UPeriod()};
+  for (const Vec3<double>& p : v) {
+    mesh.positions.push_back(p);
+    mesh.uvs.push_back(ChartUv(Chart{}, p));
+    mesh.charts.push_back(0);
+  }
+  mesh.triangles = f;
   return mesh;
 }
 
@@ -633,7 +678,7 @@ std::vector<CameraView<double>> SphereCameras(int width, int height) {
 }
 
 TEST(UvLookup, PixelsInterpolateWhereTheirRaysMeetTheMesh) {
-  const TextureMesh mesh = UnitSphere();
+  const TextureMesh mesh = IcoSphere();
   // Triangles a few pixels wide (72 × 54), and about ten (240 × 180, every third pixel checked):
   // the rasterisation tests narrow ones at every pixel of their bounds and finds a span per row
   // for the others.
@@ -653,7 +698,8 @@ TEST(UvLookup, PixelsInterpolateWhereTheirRaysMeetTheMesh) {
           const Vec3<double> n = glm::normalize(p);
           const Vec3<double> q = ray.origin + t * ray.direction;
           // Away from the guards' limits (a tenth of the spacing, 60°), where the rule is plain.
-          if (k < 0 || !(glm::length(q - p) < 0.009) || !(glm::dot(FaceNormal(mesh, k), n) > 0.55))
+          if (k < 0 || !(glm::length(q - p) < 0.9 * 0.1 * mesh.spacing) ||
+              !(glm::dot(FaceNormal(mesh, k), n) > 0.55))
             continue;
           if (std::hypot(p.x, p.y) < 0.2) continue;  // u is singular at the poles
           UvHit hit;
@@ -669,66 +715,53 @@ TEST(UvLookup, PixelsInterpolateWhereTheirRaysMeetTheMesh) {
     }
 }
 
-TEST(UvLookup, PixelOffItsTriangleTakesTheNearestOfItsNeighbours) {
-  // The surface a little outside the mesh: no pixel's own triangle is near enough, so each
-  // takes the nearest point of the triangles its neighbours' rays meet (2 pixels about it).
-  const TextureMesh mesh = UnitSphere();
+TEST(UvLookup, PixelOffTheMeshTakesTheNearestPointOfTheMeshBelowIt) {
+  // The surface a little outside the mesh: no pixel's ray meets the mesh within a tenth of the
+  // spacing of its hit point, so each takes the nearest point of the triangles about the one it
+  // lies over, which on a convex mesh is the nearest point of the whole mesh.
+  const TextureMesh mesh = IcoSphere();
   const CameraView<double> camera = SphereCameras(48, 36)[0];
   UvLookup lookup;
   lookup.BuildForPixels(mesh, camera, 0, 0, camera.width, camera.height);
-  auto nearestOf = [&](int k, Vec3<double> p, Vec3<double>& w) {
-    const auto& t = mesh.triangles[std::size_t(k)];
-    const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
-    // Sampled finely: the nearest of a 200-step barycentric grid, within its spacing of exact.
-    double best = Infinity<double>();
-    for (int x = 0; x <= 200; ++x)
-      for (int y = 0; x + y <= 200; ++y) {
-        const Vec3<double> v(1.0 - (x + y) / 200.0, x / 200.0, y / 200.0);
-        const double d = glm::length(p - (v.x * a + v.y * b + v.z * c));
-        if (d < best) {
-          best = d;
-          w = v;
-        }
-      }
-    return best;
-  };
   int answered = 0;
-  for (int j = 4; j < camera.height - 4; j += 3)
-    for (int i = 4; i < camera.width - 4; i += 3) {
+  for (int j = 0; j < camera.height; j += 2)
+    for (int i = 0; i < camera.width; i += 2) {
       const Ray<double> ray = CameraRay(camera, i, j);
       Vec3<double> p;
       if (!OnSphere(ray, 1.03, p)) continue;
       const Vec3<double> n = glm::normalize(p);
       if (std::hypot(n.x, n.y) < 0.3 || glm::dot(n, -ray.direction) < 0.5) continue;
-      double bestDistance = Infinity<double>();
-      Vec2<double> expected(0.0);
-      for (int y = j - 2; y <= j + 2; ++y)
-        for (int x = i - 2; x <= i + 2; ++x) {
-          const Ray<double> r = CameraRay(camera, x, y);
-          double t;
-          Vec3<double> w;
-          const int k = CastRay(mesh, r.origin, r.direction, t, w);
-          if (k < 0 || !(glm::dot(FaceNormal(mesh, k), n) > 0.5)) continue;
-          const double d = nearestOf(k, p, w);
-          if (d < bestDistance) {
-            bestDistance = d;
-            expected = UvOn(mesh, k, w);
-          }
-        }
-      if (!(bestDistance < 0.15)) continue;
       UvHit hit;
       ASSERT_TRUE(lookup.AtPixel(i, j, p, n, hit)) << i << ", " << j;
-      // Within what the grid of the reference can tell apart (the coordinates change by about
-      // 0.1 over a triangle).
+      EXPECT_EQ(hit.source, UvSource::Triangle);
+      // The reference: the nearest of a 100-step barycentric grid on every triangle near p, within
+      // its step of exact.
+      double best = Infinity<double>();
+      Vec2<double> expected(0.0);
+      for (int k = 0; k < int(mesh.triangles.size()); ++k) {
+        const auto& t = mesh.triangles[std::size_t(k)];
+        const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]],
+                           c = mesh.positions[t[2]];
+        if (glm::length(a - p) > 0.2) continue;
+        for (int x = 0; x <= 100; ++x)
+          for (int y = 0; x + y <= 100; ++y) {
+            const Vec3<double> w(1.0 - (x + y) / 100.0, x / 100.0, y / 100.0);
+            const double d = glm::length(p - (w.x * a + w.y * b + w.z * c));
+            if (d < best) {
+              best = d;
+              expected = UvOn(mesh, k, w);
+            }
+          }
+      }
       EXPECT_NEAR(Unwrap(hit.uv.x, expected.x, 1.0), expected.x, 2e-3) << i << ", " << j;
       EXPECT_NEAR(hit.uv.y, expected.y, 2e-3) << i << ", " << j;
       ++answered;
     }
-  EXPECT_GT(answered, 40);
+  EXPECT_GT(answered, 60);
 }
 
 TEST(UvLookup, PixelFindsNothingFacingAwayFarOrOutsideItsRectangle) {
-  const TextureMesh mesh = UnitSphere();
+  const TextureMesh mesh = IcoSphere();
   const CameraView<double> camera = SphereCameras(48, 36)[0];
   UvLookup lookup;
   lookup.BuildForPixels(mesh, camera, 8, 6, 40, 30);
@@ -750,7 +783,7 @@ TEST(UvLookup, PixelFindsNothingFacingAwayFarOrOutsideItsRectangle) {
 }
 
 TEST(UvLookup, ParallelPixelBuildAnswersAsASerialOne) {
-  const TextureMesh mesh = UnitSphere();
+  const TextureMesh mesh = IcoSphere();
   const CameraView<double> camera = SphereCameras(64, 48)[0];
   UvLookup serial, parallel;
   serial.BuildForPixels(mesh, camera, 0, 0, 64, 48);
@@ -777,7 +810,7 @@ TEST(UvLookup, ParallelPixelBuildAnswersAsASerialOne) {
 TEST(UvLookup, LookupBuiltAgainAnswersAsAFreshOne) {
   // A lookup keeps its storage from one build to the next (the texture pass reuses them frame
   // after frame): whatever it was built for before, it answers as one built only now.
-  const TextureMesh mesh = UnitSphere();
+  const TextureMesh mesh = IcoSphere();
   const std::vector<CameraView<double>> cameras = SphereCameras(64, 48);
   UvLookup reused;
   auto expectFresh = [&](const CameraView<double>& camera, int x0, int y0, int x1, int y1,
@@ -814,6 +847,146 @@ TEST(UvLookup, LookupBuiltAgainAnswersAsAFreshOne) {
       ASSERT_FALSE(reused.AtPixel(i, j, p, glm::normalize(p), hit)) << i << ", " << j;
     }
   expectFresh(cameras[1], 0, 0, 64, 48, "after a build for points");
+}
+
+TEST(UvLookup, PixelAnswersDoNotDependOnWhoAsksFirst) {
+  // The lookup makes its triangles' records and its squares' starts as the pixels ask for them:
+  // asked in raster order, backwards, or from four threads at once, it gives the same bits.
+  const TextureMesh mesh = IcoSphere();
+  const CameraView<double> camera = SphereCameras(96, 72)[0];
+  struct Query {
+    int i, j;
+    Vec3<double> p;
+  };
+  std::vector<Query> queries;
+  for (int j = 0; j < camera.height; ++j)
+    for (int i = 0; i < camera.width; ++i) {
+      Vec3<double> p;
+      if (OnSphere(CameraRay(camera, i, j), 1.0, p)) queries.push_back({i, j, p});
+    }
+  ASSERT_GT(queries.size(), 2000u);
+  auto answer = [&](const UvLookup& lookup, std::size_t q, UvHit& hit) {
+    return lookup.AtPixel(queries[q].i, queries[q].j, queries[q].p, glm::normalize(queries[q].p),
+                          hit);
+  };
+  UvLookup inOrder, backwards, threaded;
+  for (UvLookup* l : {&inOrder, &backwards, &threaded})
+    l->BuildForPixels(mesh, camera, 0, 0, camera.width, camera.height);
+  std::vector<UvHit> expected(queries.size()), reversed(queries.size()), shared(queries.size());
+  std::vector<char> found(queries.size()), foundBackwards(queries.size()),
+      foundThreaded(queries.size());
+  for (std::size_t q = 0; q < queries.size(); ++q) found[q] = answer(inOrder, q, expected[q]);
+  for (std::size_t q = queries.size(); q-- > 0;)
+    foundBackwards[q] = answer(backwards, q, reversed[q]);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (std::size_t q = std::size_t(t); q < queries.size(); q += 4)
+        foundThreaded[q] = answer(threaded, q, shared[q]);
+    });
+  for (std::thread& t : threads) t.join();
+  int answered = 0;
+  for (std::size_t q = 0; q < queries.size(); ++q) {
+    ASSERT_EQ(found[q], foundBackwards[q]) << q;
+    ASSERT_EQ(found[q], foundThreaded[q]) << q;
+    if (!found[q]) continue;
+    ++answered;
+    for (const UvHit* other : {&reversed[q], &shared[q]}) {
+      EXPECT_EQ(expected[q].uv, other->uv) << q;
+      EXPECT_EQ(expected[q].dUdP, other->dUdP) << q;
+      EXPECT_EQ(expected[q].dVdP, other->dVdP) << q;
+      EXPECT_EQ(expected[q].chart, other->chart) << q;
+    }
+  }
+  EXPECT_GT(answered, int(queries.size()) * 9 / 10);
+}
+
+TEST(UvLookup, PixelLookupPairsTheTwinsWhenTheMeshHasNone) {
+  // The walks cross edges by the mesh's twins; without them (or with a list that does not fit
+  // the triangles) the lookup pairs the edges itself, and answers the same.
+  TextureMesh withTwins = IcoSphere();
+  withTwins.twins = HalfEdgeTwins(withTwins.triangles);
+  TextureMesh without = IcoSphere(), misfit = IcoSphere();
+  misfit.twins = {0, 1, 2};
+  const CameraView<double> camera = SphereCameras(64, 48)[1];
+  UvLookup a, b, c;
+  a.BuildForPixels(withTwins, camera, 0, 0, 64, 48);
+  b.BuildForPixels(without, camera, 0, 0, 64, 48);
+  c.BuildForPixels(misfit, camera, 0, 0, 64, 48);
+  int found = 0;
+  for (int j = 0; j < 48; ++j)
+    for (int i = 0; i < 64; ++i) {
+      Vec3<double> p;
+      if (!OnSphere(CameraRay(camera, i, j), 1.0, p)) continue;
+      const Vec3<double> n = glm::normalize(p);
+      UvHit ha, hb, hc;
+      const bool fa = a.AtPixel(i, j, p, n, ha);
+      ASSERT_EQ(fa, b.AtPixel(i, j, p, n, hb));
+      ASSERT_EQ(fa, c.AtPixel(i, j, p, n, hc));
+      EXPECT_EQ(ha.uv, hb.uv);
+      EXPECT_EQ(ha.uv, hc.uv);
+      found += fa;
+    }
+  EXPECT_GT(found, 900);
+}
+
+TEST(UvLookup, PixelBesideAFoldTakesTheLayerItsHitIsOn) {
+  // Two spheres in one mesh, one before the other from the camera: where the near one's rim
+  // hides part of the far one, a seed square's nearest sample may be on the near sphere while a
+  // pixel of it sees the far one. Such a pixel still gets the far sphere's coordinates (or none,
+  // for the lookup by nearest triangle to give); a pixel of the near sphere gets the near one's.
+  const TextureMesh unit = IcoSphere();
+  TextureMesh mesh;
+  mesh.spacing = 0.05;
+  mesh.uPeriods = {1.0, 1.0};
+  const Vec3<double> centres[2] = {{0.0, 0.0, 0.6}, {0.45, 0.1, -0.6}};
+  for (int s = 0; s < 2; ++s) {
+    const int first = int(mesh.positions.size());
+    for (std::size_t v = 0; v < unit.positions.size(); ++v) {
+      mesh.positions.push_back(centres[s] + 0.5 * unit.positions[v]);
+      mesh.uvs.push_back(unit.uvs[v]);
+      mesh.charts.push_back(s);
+    }
+    for (const auto& t : unit.triangles)
+      mesh.triangles.push_back({t[0] + first, t[1] + first, t[2] + first});
+  }
+  const CameraView<double> camera =
+      MakeCamera({0.0, 0.0, 5.0}, {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, false, 30.0, 0.0, 96, 96);
+  UvLookup lookup;
+  lookup.BuildForPixels(mesh, camera, 0, 0, 96, 96);
+  int far = 0, near = 0;
+  for (int j = 0; j < 96; ++j)
+    for (int i = 0; i < 96; ++i) {
+      const Ray<double> ray = CameraRay(camera, i, j);
+      // The first of the two spheres along the ray.
+      int sphere = -1;
+      double best = Infinity<double>();
+      Vec3<double> p;
+      for (int s = 0; s < 2; ++s) {
+        const Ray<double> local{(ray.origin - centres[s]) / 0.5, ray.direction};
+        Vec3<double> q;
+        if (!OnSphere(local, 1.0, q)) continue;
+        const Vec3<double> world = centres[s] + 0.5 * q;
+        const double t = glm::dot(world - ray.origin, ray.direction);
+        if (t < best) {
+          best = t;
+          sphere = s;
+          p = world;
+        }
+      }
+      if (sphere < 0) continue;
+      const Vec3<double> n = glm::normalize(p - centres[sphere]);
+      if (glm::dot(n, -ray.direction) < 0.3) continue;  // away from the rims
+      UvHit hit;
+      if (!lookup.AtPixel(i, j, p, n, hit)) continue;
+      EXPECT_EQ(hit.chart, sphere) << i << ", " << j;
+      // Near the near sphere's image, where its samples seed the squares.
+      const Vec3<double> toNear = glm::normalize(centres[0] - ray.origin);
+      if (sphere == 1 && glm::dot(toNear, ray.direction) > std::cos(0.14)) ++far;
+      near += sphere == 0;
+    }
+  EXPECT_GT(far, 60);
+  EXPECT_GT(near, 500);
 }
 
 }  // namespace
