@@ -26,7 +26,6 @@ constexpr int kStartSteps = 16;
 constexpr int kSeedReach = 2;
 // Triangles at most each way round a vertex when the walk looks about where it stopped.
 constexpr int kFan = 8;
-constexpr double kSeedScale = 1.0;
 // A seed square's start before a pixel of it asks.
 constexpr int kUnknown = -2;
 // What a triangle's record in the pixels' lookup holds: not made yet, being made by a walk, made
@@ -431,11 +430,13 @@ bool UvLookup::FillRecord(int index, Triangle& tri, TriangleUv& uv) const {
   const Vec3<double> cross = glm::cross(b - a, c - a);
   const double n2 = glm::dot(cross, cross);
   if (!(n2 > 0.0) || !IsFinite(n2)) return false;
-  // The gradients of the barycentric coordinates: (e2 × N, N × e1) / |N|², N = e1 × e2.
+  // The gradients of the barycentric coordinates: (e2 × N, N × e1) / |N|², N = e1 × e2 (by
+  // reciprocals: two divisions a record rather than nine).
+  const double inverse = 1.0 / n2;
   tri.a = a;
-  tri.normal = cross / std::sqrt(n2);
-  tri.g1 = glm::cross(c - a, cross) / n2;
-  tri.g2 = glm::cross(cross, b - a) / n2;
+  tri.normal = cross * (1.0 / std::sqrt(n2));
+  tri.g1 = glm::cross(c - a, cross) * inverse;
+  tri.g2 = glm::cross(cross, b - a) * inverse;
   for (int k = 0; k < 3; ++k) uv.v[k] = t[k];
   uv.chart = chart;
   uv.period = Period(chart);
@@ -695,7 +696,7 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
     return;
   }
   const double area = double(box[2] - box[0] + 1) * double(box[3] - box[1] + 1);
-  seedSize_ = int(std::clamp(std::ceil(kSeedScale * std::sqrt(area / inside)), 1.0, 4096.0));
+  seedSize_ = int(std::clamp(std::ceil(std::sqrt(area / inside)), 1.0, 4096.0));
   seedColumns_ = (rect_[2] - rect_[0] + seedSize_ - 1) / seedSize_;
   seedRows_ = (rect_[3] - rect_[1] + seedSize_ - 1) / seedSize_;
   const std::size_t squares = std::size_t(seedColumns_) * std::size_t(seedRows_);

@@ -86,26 +86,31 @@ class UvLookup {
   // one's; else the nearest sample's. Found unless the mesh has no finite vertex.
   UvHit At(Vec3<double> p, Vec3<double> n) const;
 
-  // For the pixels of one camera instead: gives each pixel of [x0, x1) × [y0, y1) a triangle to
-  // start from, at the sample nearest the camera among those that project into the square of
-  // pixels about it (about two spacings' image wide; the nearest square's that has one where it
-  // has none). The mesh's twins give the triangles across each edge (when the mesh has none, they
-  // are paired here). At is not to be used after this.
+  // For the pixels of one camera instead: cuts [x0, x1) × [y0, y1) into seed squares about as
+  // wide as the image of one spacing, and finds each square's sample nearest the camera among
+  // those whose first triangle faces it (a square without one takes the nearest square's within
+  // two). A square's start (the triangle its middle pixel's ray meets, found by a walk from that
+  // sample's first triangle, else that triangle) and each triangle's records are made when a
+  // pixel first needs them, by whichever thread asks. The mesh's twins give the triangles across
+  // each edge (when it has none that fit, they are paired here). At is not to be used after this.
   void BuildForPixels(const TextureMesh& mesh, const CameraView<double>& camera, int x0, int y0,
                       int x1, int y1, const ParallelFor& parallel = nullptr);
   void BuildForPixels(TextureMesh&&, const CameraView<double>&, int, int, int, int,
                       const ParallelFor& = nullptr) = delete;
   // The coordinates where pixel (i, j)'s ray meets the surface at p with unit outward normal n.
-  // From the pixel's starting triangle a walk crosses to the triangle beyond the edge that p's
-  // projection on the plane lies farthest beyond, until the projection lies inside one (or a
-  // border or a step back stops it). From there, for a few steps more, it goes on toward where
-  // the pixel's ray meets the planes: where the ray meets an intact triangle inside that faces
-  // within 60° of n, within a tenth of the spacing of p, its barycentric coordinates there give
-  // the pixel's. Else the point of the first walk's last triangle nearest p gives them, when the
-  // triangle is intact, faces within 60° of n and lies within 1.5·spacing. False, `hit`
-  // untouched, where neither gives coordinates (or the walk is longer than 64 steps): then a
-  // lookup built by Build answers the query. The answer depends on the pixel, the point and the
-  // normal alone, never on which pixels were asked before.
+  // A walk from the pixel's square's start crosses, triangle by triangle, the edge beyond which
+  // the ray's meeting with the plane lies (opposite its least barycentric coordinate) until the
+  // ray meets one inside: when that one faces within 60° of n and the meeting lies within a
+  // tenth of the spacing of p, its barycentric coordinates there give the pixel's. Else a walk
+  // in space toward p, on the planes, finds the triangle p lies over (or where it comes back to
+  // one it crossed, p lying beyond their edges); from there the ray's walk is tried again, then
+  // the triangles about that one's corners: the first along the ray that it meets inside, as
+  // above, else the one nearest p among those facing within 60° of n and within 1.5·spacing.
+  // Then the same from the starts of the four squares beside. A walk passes through a triangle
+  // that is not intact to the better of those beyond it, and gives up at a border, where none
+  // beyond is intact, or after 64 steps (8 along the ray). False, `hit` untouched, where nothing
+  // gives coordinates: then a lookup built by Build answers the query. The answer depends on the
+  // pixel, the point and the normal alone, never on which pixels were asked before.
   bool AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit) const;
 
  private:

@@ -782,6 +782,31 @@ TEST(UvLookup, PixelFindsNothingFacingAwayFarOrOutsideItsRectangle) {
   EXPECT_EQ(hit.uv, before.uv);  // untouched by the misses
 }
 
+// Asks every lookup about each pixel of `camera` whose ray meets the unit sphere, at the hit
+// point with the sphere's normal, and expects the same answers, bit for bit, as the first's; the
+// number of pixels the first answers.
+int ExpectSamePixelAnswers(const std::vector<const UvLookup*>& lookups,
+                           const CameraView<double>& camera) {
+  int found = 0;
+  for (int j = 0; j < camera.height; ++j)
+    for (int i = 0; i < camera.width; ++i) {
+      Vec3<double> p;
+      if (!OnSphere(CameraRay(camera, i, j), 1.0, p)) continue;
+      const Vec3<double> n = glm::normalize(p);
+      UvHit first;
+      const bool answered = lookups[0]->AtPixel(i, j, p, n, first);
+      for (std::size_t k = 1; k < lookups.size(); ++k) {
+        UvHit other;
+        EXPECT_EQ(answered, lookups[k]->AtPixel(i, j, p, n, other)) << k << ": " << i << ", " << j;
+        EXPECT_EQ(first.uv, other.uv) << k << ": " << i << ", " << j;
+        EXPECT_EQ(first.dUdP, other.dUdP) << k;
+        EXPECT_EQ(first.dVdP, other.dVdP) << k;
+      }
+      found += answered;
+    }
+  return found;
+}
+
 TEST(UvLookup, ParallelPixelBuildAnswersAsASerialOne) {
   const TextureMesh mesh = IcoSphere();
   const CameraView<double> camera = SphereCameras(64, 48)[0];
@@ -791,20 +816,7 @@ TEST(UvLookup, ParallelPixelBuildAnswersAsASerialOne) {
   const ParallelFor backwards = Backwards(calls, largest);
   parallel.BuildForPixels(mesh, camera, 0, 0, 64, 48, backwards);
   EXPECT_GT(largest, 3);
-  int found = 0;
-  for (int j = 0; j < 48; ++j)
-    for (int i = 0; i < 64; ++i) {
-      Vec3<double> p;
-      if (!OnSphere(CameraRay(camera, i, j), 1.0, p)) continue;
-      UvHit a, b;
-      const bool fa = serial.AtPixel(i, j, p, glm::normalize(p), a);
-      ASSERT_EQ(fa, parallel.AtPixel(i, j, p, glm::normalize(p), b));
-      EXPECT_EQ(a.uv, b.uv);
-      EXPECT_EQ(a.dUdP, b.dUdP);
-      EXPECT_EQ(a.dVdP, b.dVdP);
-      found += fa;
-    }
-  EXPECT_GT(found, 900);
+  EXPECT_GT(ExpectSamePixelAnswers({&serial, &parallel}, camera), 900);
 }
 
 TEST(UvLookup, LookupBuiltAgainAnswersAsAFreshOne) {
@@ -913,21 +925,7 @@ TEST(UvLookup, PixelLookupPairsTheTwinsWhenTheMeshHasNone) {
   a.BuildForPixels(withTwins, camera, 0, 0, 64, 48);
   b.BuildForPixels(without, camera, 0, 0, 64, 48);
   c.BuildForPixels(misfit, camera, 0, 0, 64, 48);
-  int found = 0;
-  for (int j = 0; j < 48; ++j)
-    for (int i = 0; i < 64; ++i) {
-      Vec3<double> p;
-      if (!OnSphere(CameraRay(camera, i, j), 1.0, p)) continue;
-      const Vec3<double> n = glm::normalize(p);
-      UvHit ha, hb, hc;
-      const bool fa = a.AtPixel(i, j, p, n, ha);
-      ASSERT_EQ(fa, b.AtPixel(i, j, p, n, hb));
-      ASSERT_EQ(fa, c.AtPixel(i, j, p, n, hc));
-      EXPECT_EQ(ha.uv, hb.uv);
-      EXPECT_EQ(ha.uv, hc.uv);
-      found += fa;
-    }
-  EXPECT_GT(found, 900);
+  EXPECT_GT(ExpectSamePixelAnswers({&a, &b, &c}, camera), 900);
 }
 
 TEST(UvLookup, PixelBesideAFoldTakesTheLayerItsHitIsOn) {
