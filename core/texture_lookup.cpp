@@ -259,6 +259,14 @@ void UvLookup::BuildNear(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<dou
   mesh_ = &mesh;
   Vec3<double> lo, hi;
   const int usableCount = MarkUsable(lo, hi);
+  triangles_.clear();
+  planes_.clear();
+  triangleUvs_.clear();
+  ranges_.clear();
+  keptTriangles_.clear();
+  vertexNormals_.assign(mesh.positions.size(), Vec3<double>(0.0));
+  triangleCells_.items.clear();
+  vertexGrid_.items.clear();
   std::fill(rect_, rect_ + 4, 0);  // no pixel: every AtPixel is outside
   if (usableCount == 0) return;
 
@@ -392,14 +400,6 @@ int UvLookup::MarkUsable(Vec3<double>& lo, Vec3<double>& hi) {
     lo = glm::min(lo, mesh.positions[v]);
     hi = glm::max(hi, mesh.positions[v]);
   }
-  triangles_.clear();
-  planes_.clear();
-  triangleUvs_.clear();
-  ranges_.clear();
-  keptTriangles_.clear();
-  vertexNormals_.assign(mesh.positions.size(), Vec3<double>(0.0));
-  triangleCells_.items.clear();
-  vertexGrid_.items.clear();
   return usableCount;
 }
 
@@ -646,18 +646,30 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
     for (const int v : mesh.triangles[std::size_t(t)])
       if (v >= 0 && v < n) cornerOf_[std::size_t(v)] = t;
 
-  // Where the vertices whose first triangle faces the camera project, and how deep they lie (a
-  // vertex behind a perspective camera projects nowhere): a pixel's hit point lies on a part of
-  // the surface that faces the camera.
+  // The pixel of each vertex whose first triangle faces the camera, and how deep it lies (none
+  // for a vertex behind a perspective camera or beyond the rectangle): a pixel's hit point lies
+  // on a part of the surface that faces the camera. Each piece counts its vertices and bounds
+  // their pixels.
   projected_.resize(mesh.positions.size());
-  RunPieces(parallel, PieceCount(parallel, mesh.positions.size()), mesh.positions.size(),
-            [&](int, std::size_t first, std::size_t last) {
+  const int pieces = PieceCount(parallel, mesh.positions.size());
+  struct PieceBox {
+    int count = 0;
+    int box[4] = {std::numeric_limits<int>::max(), std::numeric_limits<int>::max(),
+                  std::numeric_limits<int>::min(), std::numeric_limits<int>::min()};
+  };
+  std::vector<PieceBox> boxes(static_cast<std::size_t>(pieces));
+  RunPieces(parallel, pieces, mesh.positions.size(),
+            [&](int piece, std::size_t first, std::size_t last) {
+              PieceBox b;
               for (std::size_t v = first; v < last; ++v) {
-                projected_[v] = Vec3<double>(Infinity<double>());
+                projected_[v].i = -1;
                 const int t = cornerOf_[v];
                 const Vec3<double> x = mesh.positions[v];
-                double i, j;
-                if (t < 0 || !usable_[v] || !ProjectToPixel(camera, x, i, j)) continue;
+                double fi, fj;
+                if (t < 0 || !usable_[v] || !ProjectToPixel(camera, x, fi, fj)) continue;
+                fi = std::floor(fi + 0.5);
+                fj = std::floor(fj + 0.5);
+                if (!(fi >= rect_[0] && fi < rect_[2] && fj >= rect_[1] && fj < rect_[3])) continue;
                 const std::array<int, 3>& c = mesh.triangles[std::size_t(t)];
                 bool corners = true;
                 for (const int k : c)
@@ -668,35 +680,33 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
                                                       mesh.positions[std::size_t(c[2])] - a);
                 const Vec3<double> toward =
                     camera.orthographic ? -camera.forward : camera.position - x;
-                if (glm::dot(cross, toward) > 0.0)
-                  projected_[v] = {i, j, glm::dot(x - camera.position, camera.forward)};
+                if (!(glm::dot(cross, toward) > 0.0)) continue;
+                const int i = int(fi), j = int(fj);
+                projected_[v] = {i, j, glm::dot(x - camera.position, camera.forward)};
+                ++b.count;
+                b.box[0] = std::min(b.box[0], i);
+                b.box[1] = std::min(b.box[1], j);
+                b.box[2] = std::max(b.box[2], i);
+                b.box[3] = std::max(b.box[3], j);
               }
+              boxes[std::size_t(piece)] = b;
             });
-  // The seed squares: as wide as the pixels per vertex of the facing vertices' image, were they
-  // to fill its box, so that most squares the surface covers hold one.
-  auto pixelOf = [&](const Vec3<double>& q, int& i, int& j) {
-    const double fi = std::floor(q.x + 0.5), fj = std::floor(q.y + 0.5);
-    if (!(fi >= rect_[0] && fi < rect_[2] && fj >= rect_[1] && fj < rect_[3])) return false;
-    i = int(fi);
-    j = int(fj);
-    return true;
-  };
-  int inside = 0, box[4] = {rect_[2], rect_[3], rect_[0], rect_[1]};
-  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    int i, j;
-    if (cornerOf_[v] < 0 || !pixelOf(projected_[v], i, j)) continue;
-    ++inside;
-    box[0] = std::min(box[0], i);
-    box[1] = std::min(box[1], j);
-    box[2] = std::max(box[2], i);
-    box[3] = std::max(box[3], j);
+  PieceBox all;
+  for (const PieceBox& b : boxes) {
+    all.count += b.count;
+    for (int k = 0; k < 2; ++k) {
+      all.box[k] = std::min(all.box[k], b.box[k]);
+      all.box[k + 2] = std::max(all.box[k + 2], b.box[k + 2]);
+    }
   }
-  if (inside == 0) {
+  if (all.count == 0) {
     rect_[2] = rect_[0];
     return;
   }
-  const double area = double(box[2] - box[0] + 1) * double(box[3] - box[1] + 1);
-  seedSize_ = int(std::clamp(std::ceil(std::sqrt(area / inside)), 1.0, 4096.0));
+  // The seed squares: as wide as the pixels per vertex of those vertices' image, were they to
+  // fill its box, so that most squares the surface covers hold one.
+  const double area = double(all.box[2] - all.box[0] + 1) * double(all.box[3] - all.box[1] + 1);
+  seedSize_ = int(std::clamp(std::ceil(std::sqrt(area / all.count)), 1.0, 4096.0));
   seedColumns_ = (rect_[2] - rect_[0] + seedSize_ - 1) / seedSize_;
   seedRows_ = (rect_[3] - rect_[1] + seedSize_ - 1) / seedSize_;
   const std::size_t squares = std::size_t(seedColumns_) * std::size_t(seedRows_);
@@ -704,12 +714,12 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
   seedDepth_.assign(squares, Infinity<double>());
   seedVertex_.assign(squares, -1);
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    int i, j;
-    if (cornerOf_[v] < 0 || !pixelOf(projected_[v], i, j)) continue;
-    const std::size_t k = std::size_t((j - rect_[1]) / seedSize_) * std::size_t(seedColumns_) +
-                          std::size_t((i - rect_[0]) / seedSize_);
-    if (projected_[v].z < seedDepth_[k]) {
-      seedDepth_[k] = projected_[v].z;
+    const Projected& q = projected_[v];
+    if (q.i < 0) continue;
+    const std::size_t k = std::size_t((q.j - rect_[1]) / seedSize_) * std::size_t(seedColumns_) +
+                          std::size_t((q.i - rect_[0]) / seedSize_);
+    if (q.depth < seedDepth_[k]) {
+      seedDepth_[k] = q.depth;
       seedVertex_[k] = int(v);
     }
   }

@@ -340,9 +340,14 @@ class UvLookup {
   const PixelRecord* RecordOf(int t, PixelRecord& own) const;
   // The start of the walks of seed square (sx, sy)'s pixels, or −1.
   int StartOf(int sx, int sy) const;
-  // Per vertex, while building: where it projects (pixel coordinates, infinite when it does not
-  // or its first triangle faces away from the camera) and its depth along the camera's axis.
-  std::vector<Vec3<double>> projected_;
+  // Per vertex, while building: the pixel it projects to (i −1 when it does not, lies beyond
+  // the rectangle or its first triangle faces away from the camera) and its depth along the
+  // camera's axis.
+  struct Projected {
+    int i, j;
+    double depth;
+  };
+  std::vector<Projected> projected_;
   // The triangle across edge `edge` of triangle t, or −1.
   int Across(int t, int edge) const;
   // The start of seed square (sx, sy)'s pixels, or −1.
