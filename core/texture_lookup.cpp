@@ -17,17 +17,13 @@ constexpr double kMaxCells = double(1 << 20);
 // Pieces of the triangles whose cell overlaps a parallel build tests at once: a few per thread,
 // so that unequal pieces even out.
 constexpr std::size_t kBuildPieces = 32;
-// The pixel lookup's walks: at most this many steps toward a hit point, then this many on along
-// the pixel's ray; a seed square without a vertex takes one from the squares up to kSeedReach
-// away.
+// The rasterisation tests every pixel of a triangle's bounds, row by row, when they span fewer
+// columns than this: fewer operations than finding each row's span first.
+constexpr int kNarrowColumns = 8;
+// The walks of the pixels the rasterisation leaves: at most this many steps toward a hit point.
 constexpr int kWalkSteps = 64;
-constexpr int kRaySteps = 8;
-constexpr int kStartSteps = 16;
-constexpr int kSeedReach = 2;
 // Triangles at most each way round a vertex when the walk looks about where it stopped.
 constexpr int kFan = 8;
-// A seed square's start before a pixel of it asks.
-constexpr int kUnknown = -2;
 // What a triangle's record in the pixels' lookup holds: not made yet, being made by a walk, made
 // for an intact triangle, or found not intact.
 constexpr unsigned char kRecordNone = 0, kRecordMaking = 1, kRecordIntact = 2, kRecordBroken = 3;
@@ -267,7 +263,7 @@ void UvLookup::BuildNear(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<dou
   vertexNormals_.assign(mesh.positions.size(), Vec3<double>(0.0));
   triangleCells_.items.clear();
   vertexGrid_.items.clear();
-  std::fill(rect_, rect_ + 4, 0);  // no pixel: every AtPixel is outside
+  std::fill(request_, request_ + 4, 0);  // no pixel: every AtPixel is outside
   if (usableCount == 0) return;
 
   const double spacing = SpacingOf(mesh, usable_, lo, hi, usableCount);
@@ -376,7 +372,7 @@ void UvLookup::BuildNear(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<dou
     ranges_.push_back(r);
     keptTriangles_.push_back(index);
   }
-  FillRecords(parallel);
+  FillRecords(parallel, /*withPlanes=*/true);
   for (Vec3<double>& m : vertexNormals_) {
     const double length = glm::length(m);
     m = length > 0.0 && IsFinite(length) ? m / length : Vec3<double>(0.0);
@@ -447,10 +443,10 @@ bool UvLookup::FillRecord(int index, Triangle& tri, TriangleUv& uv) const {
   return true;
 }
 
-void UvLookup::FillRecords(const ParallelFor& parallel) {
+void UvLookup::FillRecords(const ParallelFor& parallel, bool withPlanes) {
   const std::size_t kept = keptTriangles_.size();
   triangles_.resize(kept);
-  planes_.resize(kept);
+  planes_.resize(withPlanes ? kept : 0);
   triangleUvs_.resize(kept);
   const int pieces = PieceCount(parallel, kept);
   // Per piece, the most of planeReach_ and of the heights' ratio, the most 1 − l_y − l_z can
@@ -461,6 +457,7 @@ void UvLookup::FillRecords(const ParallelFor& parallel) {
     for (std::size_t i = first; i < last; ++i) {
       Triangle& tri = triangles_[i];
       FillRecord(keptTriangles_[i], tri, triangleUvs_[i]);  // intact: kept
+      if (!withPlanes) continue;  // AtPixel reads neither the heights nor the planes
       const Vec3<double> a = tri.a;
       tri.heights[0] = 1.0 / glm::length(tri.g1 + tri.g2);
       tri.heights[1] = 1.0 / glm::length(tri.g1);
@@ -614,124 +611,269 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
   rect_[1] = y0;
   rect_[2] = std::max(x0, x1);
   rect_[3] = std::max(y0, y1);
-  seedColumns_ = seedRows_ = 0;
+  std::fill(request_, request_ + 4, 0);  // until the build is done, no pixel is asked for
+  pixelTriangles_.clear();
+  keptTriangles_.clear();
   Vec3<double> lo, hi;
   const int usableCount = MarkUsable(lo, hi);
-  if (usableCount == 0 || mesh.triangles.empty() || rect_[0] == rect_[2] || rect_[1] == rect_[3]) {
+  if (usableCount == 0 || rect_[0] == rect_[2] || rect_[1] == rect_[3]) {
     rect_[2] = rect_[0];  // no pixel: every AtPixel is outside
     return;
   }
   const double spacing = SpacingOf(mesh, usable_, lo, hi, usableCount);
   reach_ = 1.5 * spacing;
   pixelNear_ = 0.1 * spacing;
+
+  // Where the usable vertices project; a triangle with a corner behind a perspective camera is
+  // left out (its projection has no finite hull).
+  projected_.assign(mesh.positions.size(), Vec2<double>(Infinity<double>()));
+  RunPieces(parallel, PieceCount(parallel, mesh.positions.size()), mesh.positions.size(),
+            [&](int, std::size_t first, std::size_t last) {
+              for (std::size_t v = first; v < last; ++v) {
+                double i, j;
+                if (usable_[v] && ProjectToPixel(camera, mesh.positions[v], i, j))
+                  projected_[v] = {i, j};
+              }
+            });
+  // Intact triangles facing the camera whose projection's pixel bounds meet the rectangle, in
+  // pieces that may run at once, then in the mesh's order.
+  const int pieces = PieceCount(parallel, mesh.triangles.size());
+  pixelPieces_.resize(std::size_t(pieces));
+  RunPieces(parallel, pieces, mesh.triangles.size(),
+            [&](int piece, std::size_t first, std::size_t last) {
+              // Filled apart and put back, its storage kept (as FillTriangles' pairs).
+              std::vector<PixelTriangle> out = std::move(pixelPieces_[std::size_t(piece)]);
+              out.clear();
+              for (int index = int(first); index < int(last); ++index) {
+                PixelTriangle kept;
+                if (FacingPixels(index, kept)) out.push_back(kept);
+              }
+              pixelPieces_[std::size_t(piece)] = std::move(out);
+            });
+  // The rectangle shrinks to the kept triangles' pixels: the rest can hold no triangle.
+  int bounds[4] = {rect_[2], rect_[3], rect_[0] - 1, rect_[1] - 1};
+  for (const std::vector<PixelTriangle>& piece : pixelPieces_)
+    for (const PixelTriangle& kept : piece) {
+      pixelTriangles_.push_back(kept);
+      keptTriangles_.push_back(kept.index);
+      for (int a = 0; a < 2; ++a) {
+        bounds[a] = std::min(bounds[a], kept.bounds.lo[a]);
+        bounds[a + 2] = std::max(bounds[a + 2], kept.bounds.hi[a]);
+      }
+    }
+  if (pixelTriangles_.empty()) {
+    rect_[2] = rect_[0];
+    return;
+  }
+  // The rays of every pixel asked for: the walks serve those beyond the triangles' pixels too.
+  rays_ = PixelRays(camera, rect_[0], rect_[1], rect_[2], rect_[3]);
+  const int asked[4] = {rect_[0], rect_[1], rect_[2], rect_[3]};
+  for (int a = 0; a < 2; ++a) {
+    rect_[a] = bounds[a];
+    rect_[a + 2] = bounds[a + 2] + 1;
+  }
+  const std::size_t pixels = std::size_t(rect_[2] - rect_[0]) * std::size_t(rect_[3] - rect_[1]);
+  // Storage kept from an earlier build is not cleared here (a resize fills only what it adds):
+  // each band of Rasterise clears its own rows.
+  pixelTriangle_.resize(pixels);
+  pixelDepth_.resize(pixels);
+  FillRecords(parallel, /*withPlanes=*/false);
+  Rasterise(parallel);
+  // For the pixels the rasterisation leaves, walks across the mesh: the triangles across each
+  // edge, and each triangle's records as a walk first reaches it.
   if (mesh.twins.size() == 3 * mesh.triangles.size()) {
     twinsOf_ = &mesh.twins;
   } else {
     twins_ = HalfEdgeTwins(mesh.triangles);
     twinsOf_ = &twins_;
   }
-  // The walks' records, made as they reach each triangle.
   const std::size_t triangleCount = mesh.triangles.size();
   if (recordCapacity_ < triangleCount) {
     recordCapacity_ = triangleCount;
     recordState_ = std::make_unique<std::atomic<unsigned char>[]>(triangleCount);
   }
   for (std::size_t t = 0; t < triangleCount; ++t)
-    recordState_[t].store(0, std::memory_order_relaxed);
+    recordState_[t].store(kRecordNone, std::memory_order_relaxed);
   records_.resize(triangleCount);
-  // The first triangle at each vertex (the last written, going backwards).
-  const int n = int(mesh.positions.size());
-  cornerOf_.assign(mesh.positions.size(), -1);
-  for (int t = int(mesh.triangles.size()) - 1; t >= 0; --t)
-    for (const int v : mesh.triangles[std::size_t(t)])
-      if (v >= 0 && v < n) cornerOf_[std::size_t(v)] = t;
+  std::copy(asked, asked + 4, request_);
+}
 
-  // The pixel of each vertex whose first triangle faces the camera, and how deep it lies (none
-  // for a vertex behind a perspective camera or beyond the rectangle): a pixel's hit point lies
-  // on a part of the surface that faces the camera. Each piece counts its vertices and bounds
-  // their pixels.
-  projected_.resize(mesh.positions.size());
-  const int pieces = PieceCount(parallel, mesh.positions.size());
-  struct PieceBox {
-    int count = 0;
-    int box[4] = {std::numeric_limits<int>::max(), std::numeric_limits<int>::max(),
-                  std::numeric_limits<int>::min(), std::numeric_limits<int>::min()};
+bool UvLookup::FacingPixels(int index, PixelTriangle& kept) const {
+  const TextureMesh& mesh = *mesh_;
+  Vec3<double> cross;
+  if (!Intact(index, cross)) return false;
+  const auto& t = mesh.triangles[std::size_t(index)];
+  const Vec3<double> toward =
+      camera_.orthographic ? -camera_.forward : camera_.position - mesh.positions[t[0]];
+  if (!(glm::dot(cross, toward) > 0.0)) return false;
+  const Vec2<double> pa = projected_[t[0]], pb = projected_[t[1]], pc = projected_[t[2]];
+  if (!(IsFinite(pa.x) && IsFinite(pb.x) && IsFinite(pc.x))) return false;
+  const double lo[2] = {std::ceil(Min(pa.x, Min(pb.x, pc.x))),
+                        std::ceil(Min(pa.y, Min(pb.y, pc.y)))};
+  const double hi[2] = {std::floor(Max(pa.x, Max(pb.x, pc.x))),
+                        std::floor(Max(pa.y, Max(pb.y, pc.y)))};
+  for (int a = 0; a < 2; ++a) {
+    const double l = Max(lo[a], double(rect_[a])), h = Min(hi[a], double(rect_[a + 2] - 1));
+    if (!(l <= h)) return false;
+    kept.bounds.lo[a] = int(l);
+    kept.bounds.hi[a] = int(h);
+  }
+  kept.bounds.lo[2] = kept.bounds.hi[2] = 0;
+  // Its edge functions over pixel centres, each ≥ 0 on the inner side (an edge two triangles
+  // share counts for both).
+  const double area = (pb.x - pa.x) * (pc.y - pa.y) - (pb.y - pa.y) * (pc.x - pa.x);
+  if (!(area != 0.0) || !IsFinite(area)) return false;
+  const double sign = area > 0.0 ? 1.0 : -1.0;
+  const Vec2<double> corners[3] = {pa, pb, pc};
+  PixelEdges& edges = kept.edges;
+  for (int e = 0; e < 3; ++e) {
+    const Vec2<double> from = corners[e], to = corners[(e + 1) % 3];
+    edges.di[e] = -sign * (to.y - from.y);
+    edges.dj[e] = sign * (to.x - from.x);
+    edges.at[e] = -(edges.di[e] * from.x + edges.dj[e] * from.y);
+    edges.inverse[e] = 1.0 / edges.di[e];
+  }
+  kept.index = index;
+  return true;
+}
+
+// Row bands of the rectangle, each on its own: every kept triangle over the band's pixels within
+// its bounds whose centres its edge functions put inside, at the parameter where the pixel's ray
+// meets its plane. A pixel keeps the least parameter, the lower index of equals: the same in any
+// order and however the rows are banded.
+void UvLookup::Rasterise(const ParallelFor& parallel) {
+  const int x0 = rect_[0], y0 = rect_[1], width = rect_[2] - rect_[0];
+  const std::size_t rows = std::size_t(rect_[3] - y0);
+  // The triangles of each band, in index order (a band reads only its own).
+  const int bands = PieceCount(parallel, rows);
+  std::vector<int> bandOfRow(rows);
+  for (int b = 0; b < bands; ++b)
+    for (std::size_t y = rows * std::size_t(b) / std::size_t(bands);
+         y < rows * std::size_t(b + 1) / std::size_t(bands); ++y)
+      bandOfRow[y] = b;
+  FillCells(std::size_t(bands), bandStart_, bandTriangles_, [&](const auto& place) {
+    for (int t = 0; t < int(triangles_.size()); ++t) {
+      const CellRange& r = pixelTriangles_[std::size_t(t)].bounds;
+      for (int b = bandOfRow[std::size_t(r.lo[1] - y0)]; b <= bandOfRow[std::size_t(r.hi[1] - y0)];
+           ++b)
+        place(std::size_t(b), t);
+    }
+  });
+  RunPieces(parallel, bands, rows, [&](int band, std::size_t first, std::size_t last) {
+    const std::size_t from = first * std::size_t(width), to = last * std::size_t(width);
+    std::fill(pixelTriangle_.begin() + std::ptrdiff_t(from),
+              pixelTriangle_.begin() + std::ptrdiff_t(to), -1);
+    std::fill(pixelDepth_.begin() + std::ptrdiff_t(from), pixelDepth_.begin() + std::ptrdiff_t(to),
+              Infinity<double>());
+    const int top = y0 + int(first), bottom = y0 + int(last) - 1;
+    for (int item = bandStart_[std::size_t(band)]; item < bandStart_[std::size_t(band) + 1];
+         ++item) {
+      const int t = bandTriangles_[std::size_t(item)];
+      const CellRange& r = pixelTriangles_[std::size_t(t)].bounds;
+      const int j0 = std::max(r.lo[1], top), j1 = std::min(r.hi[1], bottom);
+      const Triangle& tri = triangles_[std::size_t(t)];
+      const PixelEdges& e = pixelTriangles_[std::size_t(t)].edges;
+      // The ray's parameter at the plane, dot(a − origin, N) / dot(direction, N), from the
+      // pixel's terms along the camera's axes: per row, then a product per pixel.
+      const double alongRight = glm::dot(camera_.right, tri.normal);
+      const double alongUp = glm::dot(camera_.up, tri.normal);
+      const double alongForward = glm::dot(camera_.forward, tri.normal);
+      const double toPlane = glm::dot(tri.a - camera_.position, tri.normal);
+      const bool narrow = r.hi[0] - r.lo[0] < kNarrowColumns;
+      for (int j = j0; j <= j1; ++j) {
+        const double rowTerm = rays_.DownScale(j) * alongUp;
+        // The row's span within a pixel of where the edges cross it, or its bounds for a narrow
+        // triangle (the test below decides).
+        double first = r.lo[0], last = r.hi[0];
+        if (!narrow) {
+          for (int k = 0; k < 3; ++k) {
+            const double cross = -(e.dj[k] * j + e.at[k]) * e.inverse[k];
+            if (e.di[k] > 0.0) first = Max(first, std::ceil(cross) - 1.0);
+            if (e.di[k] < 0.0) last = Min(last, std::floor(cross) + 1.0);
+          }
+          if (!(first <= last)) continue;  // then both lie within the bounds
+        }
+        for (int i = int(first); i <= int(last); ++i) {
+          // Evaluated as di·i + dj·j + at, whatever the order of the pixels.
+          const bool inside = (e.di[0] * i + e.dj[0] * j + e.at[0] >= 0.0) &
+                              (e.di[1] * i + e.dj[1] * j + e.at[1] >= 0.0) &
+                              (e.di[2] * i + e.dj[2] * j + e.at[2] >= 0.0);
+          if (!inside) continue;
+          const double columnTerm = rays_.AcrossScale(i) * alongRight;
+          const double s = camera_.orthographic ? (toPlane - rowTerm - columnTerm) / alongForward
+                                                : toPlane / (alongForward + rowTerm + columnTerm);
+          if (!(s > 0.0) || !IsFinite(s)) continue;
+          const std::size_t k = std::size_t(j - y0) * std::size_t(width) + std::size_t(i - x0);
+          if (s < pixelDepth_[k] || (s == pixelDepth_[k] && pixelTriangle_[k] > t)) {
+            pixelDepth_[k] = s;
+            pixelTriangle_[k] = t;
+          }
+        }
+      }
+    }
+  });
+}
+
+bool UvLookup::AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit) const {
+  const int width = rect_[2] - rect_[0];
+  auto at = [&](int x, int y) {
+    return std::size_t(y - rect_[1]) * std::size_t(width) + std::size_t(x - rect_[0]);
   };
-  std::vector<PieceBox> boxes(static_cast<std::size_t>(pieces));
-  RunPieces(parallel, pieces, mesh.positions.size(),
-            [&](int piece, std::size_t first, std::size_t last) {
-              PieceBox b;
-              for (std::size_t v = first; v < last; ++v) {
-                projected_[v].i = -1;
-                const int t = cornerOf_[v];
-                const Vec3<double> x = mesh.positions[v];
-                double fi, fj;
-                if (t < 0 || !usable_[v] || !ProjectToPixel(camera, x, fi, fj)) continue;
-                fi = std::floor(fi + 0.5);
-                fj = std::floor(fj + 0.5);
-                if (!(fi >= rect_[0] && fi < rect_[2] && fj >= rect_[1] && fj < rect_[3])) continue;
-                const std::array<int, 3>& c = mesh.triangles[std::size_t(t)];
-                bool corners = true;
-                for (const int k : c)
-                  corners = corners && k >= 0 && k < n && usable_[std::size_t(k)];
-                if (!corners) continue;
-                const Vec3<double> a = mesh.positions[std::size_t(c[0])];
-                const Vec3<double> cross = glm::cross(mesh.positions[std::size_t(c[1])] - a,
-                                                      mesh.positions[std::size_t(c[2])] - a);
-                const Vec3<double> toward =
-                    camera.orthographic ? -camera.forward : camera.position - x;
-                if (!(glm::dot(cross, toward) > 0.0)) continue;
-                const int i = int(fi), j = int(fj);
-                projected_[v] = {i, j, glm::dot(x - camera.position, camera.forward)};
-                ++b.count;
-                b.box[0] = std::min(b.box[0], i);
-                b.box[1] = std::min(b.box[1], j);
-                b.box[2] = std::max(b.box[2], i);
-                b.box[3] = std::max(b.box[3], j);
-              }
-              boxes[std::size_t(piece)] = b;
-            });
-  PieceBox all;
-  for (const PieceBox& b : boxes) {
-    all.count += b.count;
-    for (int k = 0; k < 2; ++k) {
-      all.box[k] = std::min(all.box[k], b.box[k]);
-      all.box[k + 2] = std::max(all.box[k + 2], b.box[k + 2]);
+  if (i < request_[0] || i >= request_[2] || j < request_[1] || j >= request_[3]) return false;
+  auto facing = [&](int t) {
+    return glm::dot(triangles_[std::size_t(t)].normal, n) > kTriangleAgreement;
+  };
+  // A pixel beyond the triangles' pixels has none of its own, but may have some about it.
+  const bool within = i >= rect_[0] && i < rect_[2] && j >= rect_[1] && j < rect_[3];
+  const int own = within ? pixelTriangle_[at(i, j)] : -1;
+  if (own >= 0 && facing(own)) {
+    const Triangle& tri = triangles_[std::size_t(own)];
+    Vec3<double> origin, direction;
+    rays_.Unnormalised(i, j, origin, direction);
+    const Vec3<double> q = origin + pixelDepth_[at(i, j)] * direction;
+    const Vec3<double> ap = q - tri.a, d = q - p;
+    if (glm::dot(d, d) < pixelNear_ * pixelNear_) {
+      const double ly = glm::dot(ap, tri.g1), lz = glm::dot(ap, tri.g2);
+      FromTriangle(own, {1.0 - ly - lz, ly, lz}, hit);
+      return true;
     }
   }
-  if (all.count == 0) {
-    rect_[2] = rect_[0];
-    return;
-  }
-  // The seed squares: as wide as the pixels per vertex of those vertices' image, were they to
-  // fill its box, so that most squares the surface covers hold one.
-  const double area = double(all.box[2] - all.box[0] + 1) * double(all.box[3] - all.box[1] + 1);
-  seedSize_ = int(std::clamp(std::ceil(std::sqrt(area / all.count)), 1.0, 4096.0));
-  seedColumns_ = (rect_[2] - rect_[0] + seedSize_ - 1) / seedSize_;
-  seedRows_ = (rect_[3] - rect_[1] + seedSize_ - 1) / seedSize_;
-  const std::size_t squares = std::size_t(seedColumns_) * std::size_t(seedRows_);
-  // Each square's vertex nearest the camera, the lower index of equals.
-  seedDepth_.assign(squares, Infinity<double>());
-  seedVertex_.assign(squares, -1);
-  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    const Projected& q = projected_[v];
-    if (q.i < 0) continue;
-    const std::size_t k = std::size_t((q.j - rect_[1]) / seedSize_) * std::size_t(seedColumns_) +
-                          std::size_t((q.i - rect_[0]) / seedSize_);
-    if (q.depth < seedDepth_[k]) {
-      seedDepth_[k] = q.depth;
-      seedVertex_[k] = int(v);
+  // The triangles of the pixels about it: the nearest point of each that faces n.
+  constexpr int kAround = 2;
+  int seen[(2 * kAround + 1) * (2 * kAround + 1)];
+  int seenCount = 0;
+  double best2 = reach_ * reach_;
+  int nearest = -1;
+  Vec3<double> barycentric(0.0);
+  const std::vector<Vec3<double>>& positions = mesh_->positions;
+  for (int y = std::max(j - kAround, rect_[1]); y <= std::min(j + kAround, rect_[3] - 1); ++y)
+    for (int x = std::max(i - kAround, rect_[0]); x <= std::min(i + kAround, rect_[2] - 1); ++x) {
+      const int t = pixelTriangle_[at(x, y)];
+      if (t < 0 || std::find(seen, seen + seenCount, t) != seen + seenCount) continue;
+      seen[seenCount++] = t;
+      if (!facing(t)) continue;
+      const int* v = triangleUvs_[std::size_t(t)].v;
+      const Vec3<double> a = positions[std::size_t(v[0])], b = positions[std::size_t(v[1])],
+                         c = positions[std::size_t(v[2])];
+      const Vec3<double> w = ClosestBarycentric(p, a, b, c);
+      const Vec3<double> d = p - (a + w.y * (b - a) + w.z * (c - a));
+      const double d2 = glm::dot(d, d);
+      if (d2 < best2 || (d2 == best2 && t < nearest)) {
+        best2 = d2;
+        nearest = t;
+        barycentric = w;
+      }
     }
+  if (nearest >= 0) {
+    FromTriangle(nearest, barycentric, hit);
+    return true;
   }
-  // A square without one takes the nearest square's within kSeedReach, the first in row order
-  // of equals. Its pixels start from the triangle its middle pixel's ray meets, when a walk
-  // along the ray from the vertex's first triangle finds it, else from that triangle.
-  rays_ = PixelRays(camera, rect_[0], rect_[1], rect_[2], rect_[3]);
-  if (startCapacity_ < squares) {
-    startCapacity_ = squares;
-    starts_ = std::make_unique<std::atomic<int>[]>(squares);
-  }
-  for (std::size_t k = 0; k < squares; ++k) starts_[k].store(kUnknown, std::memory_order_relaxed);
+  // Else a walk across the mesh from the pixel's triangle (or the first about it) toward p.
+  const int from = own >= 0 ? own : seenCount > 0 ? seen[0] : -1;
+  if (from < 0) return false;
+  Vec3<double> origin, direction;
+  rays_.Unnormalised(i, j, origin, direction);
+  return BelowHit(keptTriangles_[std::size_t(from)], origin, direction, p, n, hit);
 }
 
 const UvLookup::PixelRecord* UvLookup::RecordOf(int t, PixelRecord& own) const {
@@ -749,38 +891,6 @@ const UvLookup::PixelRecord* UvLookup::RecordOf(int t, PixelRecord& own) const {
   }
   // Another walk is making them.
   return FillRecord(t, own.tri, own.uv) ? &own : nullptr;
-}
-
-int UvLookup::StartOf(int sx, int sy) const {
-  std::atomic<int>& start = starts_[std::size_t(sy) * std::size_t(seedColumns_) + std::size_t(sx)];
-  int known = start.load(std::memory_order_relaxed);
-  if (known == kUnknown) {
-    known = StartOfSquare(sx, sy);
-    start.store(known, std::memory_order_relaxed);
-  }
-  return known;
-}
-
-int UvLookup::StartOfSquare(int sx, int sy) const {
-  int vertex = seedVertex_[std::size_t(sy) * std::size_t(seedColumns_) + std::size_t(sx)];
-  for (int r = 1; vertex < 0 && r <= kSeedReach; ++r)
-    for (int y = std::max(sy - r, 0); vertex < 0 && y <= std::min(sy + r, seedRows_ - 1); ++y)
-      for (int x = std::max(sx - r, 0); x <= std::min(sx + r, seedColumns_ - 1); ++x) {
-        if (std::max(std::abs(x - sx), std::abs(y - sy)) != r) continue;
-        vertex = seedVertex_[std::size_t(y) * std::size_t(seedColumns_) + std::size_t(x)];
-        if (vertex >= 0) break;
-      }
-  if (vertex < 0) return -1;
-  const int seed = cornerOf_[std::size_t(vertex)];
-  const int i = std::min(rect_[0] + sx * seedSize_ + seedSize_ / 2, rect_[2] - 1);
-  const int j = std::min(rect_[1] + sy * seedSize_ + seedSize_ / 2, rect_[3] - 1);
-  Vec3<double> origin, direction, l;
-  double s;
-  rays_.Unnormalised(i, j, origin, direction);
-  PixelRecord own;
-  const PixelRecord* record;
-  const int met = AlongRay(seed, origin, direction, kStartSteps, l, s, own, record);
-  return met >= 0 ? met : seed;
 }
 
 // The edge opposite the least of barycentric coordinates (x, y, z): 1 (from corner 1 to 2) for
@@ -872,68 +982,11 @@ bool UvLookup::MeetsPlane(const Triangle& tri, const Vec3<double>& origin,
   return IsFinite(s + l.x + ly + lz);
 }
 
-int UvLookup::AlongRay(int start, const Vec3<double>& origin, const Vec3<double>& direction,
-                       int steps, Vec3<double>& l, double& s, PixelRecord& own,
-                       const PixelRecord*& met) const {
-  auto least = [&](const Triangle& tri) {
-    Vec3<double> m;
-    double at;
-    return MeetsPlane(tri, origin, direction, m, at) ? Min(m.x, Min(m.y, m.z))
-                                                     : -Infinity<double>();
-  };
-  int t = start;
-  const PixelRecord* record = RecordOf(t, own);
-  for (int step = 0; step <= steps; ++step) {
-    if (!record || !MeetsPlane(record->tri, origin, direction, l, s)) return -1;
-    double lowest;
-    const int edge = EdgeBeyond(l.x, l.y, l.z, lowest);
-    if (lowest >= 0.0) {
-      met = record;
-      return s > 0.0 ? t : -1;
-    }
-    const int next = Across(t, edge);
-    if (next < 0) return -1;
-    record = RecordOf(next, own);
-    t = record ? next : Through(t, next, least, own, record);
-    if (t < 0) return -1;
-  }
-  return -1;
-}
-
-bool UvLookup::AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit) const {
-  if (i < rect_[0] || i >= rect_[2] || j < rect_[1] || j >= rect_[3]) return false;
-  const int sx = (i - rect_[0]) / seedSize_, sy = (j - rect_[1]) / seedSize_;
-  const int start = StartOf(sx, sy);
-  Vec3<double> origin, direction;
-  rays_.Unnormalised(i, j, origin, direction);
-  // Nearly always the ray meets the mesh near the square's start.
-  return (start >= 0 && RayHit(start, origin, direction, p, n, hit)) ||
-         AtPixelElsewhere(sx, sy, start, origin, direction, p, n, hit);
-}
-
-bool UvLookup::RayHit(int start, const Vec3<double>& origin, const Vec3<double>& direction,
-                      const Vec3<double>& p, const Vec3<double>& n, UvHit& hit) const {
-  Vec3<double> l;
-  double s;
-  PixelRecord own;
-  const PixelRecord* record;
-  if (AlongRay(start, origin, direction, kRaySteps, l, s, own, record) < 0) return false;
-  const Vec3<double> d = origin + s * direction - p;
-  if (!(glm::dot(record->tri.normal, n) > kTriangleAgreement) ||
-      !(glm::dot(d, d) < pixelNear_ * pixelNear_))
-    return false;
-  FromRecord(record->tri, record->uv, l, hit);
-  return true;
-}
-
 bool UvLookup::BelowHit(int start, const Vec3<double>& origin, const Vec3<double>& direction,
                         const Vec3<double>& p, const Vec3<double>& n, UvHit& hit) const {
   const int below = WalkToward(start, p);
   if (below < 0) return false;
-  // From there the ray is near: where it meets the mesh.
-  if (below != start && RayHit(below, origin, direction, p, n, hit)) return true;
-  // Else the nearest point to p of the triangles about the corners of the one below it (a fold
-  // may leave it facing away), among those facing n within reach.
+  // The triangles about the corners of the one below p (a fold may leave that one facing away).
   const std::array<int, 3>& corners = mesh_->triangles[std::size_t(below)];
   int around[3 * kFan + 1], count = 0;
   around[count++] = below;
@@ -953,7 +1006,8 @@ bool UvLookup::BelowHit(int start, const Vec3<double>& origin, const Vec3<double
   }
   std::sort(around, around + count);  // ties go to the lower index
   PixelRecord own;
-  // The first of them the ray meets inside, when that does as RayHit asks.
+  // The first of them the ray meets inside, when that one faces n and the meeting is within a
+  // tenth of the spacing of p; else the nearest point to p of those facing n, within reach.
   double first = Infinity<double>();
   int met = -1;
   Vec3<double> l, metAt(0.0);
@@ -999,28 +1053,6 @@ bool UvLookup::BelowHit(int start, const Vec3<double>& origin, const Vec3<double
   const PixelRecord* record = RecordOf(nearest, own);
   FromRecord(record->tri, record->uv, barycentric, hit);
   return true;
-}
-
-bool UvLookup::AtPixelElsewhere(int sx, int sy, int own, const Vec3<double>& origin,
-                                const Vec3<double>& direction, const Vec3<double>& p,
-                                const Vec3<double>& n, UvHit& hit) const {
-  if (own >= 0 && BelowHit(own, origin, direction, p, n, hit)) return true;
-  // The squares beside it, in this order, each start once: where a fold of the surface hides
-  // another, a square's nearest sample may lie on the layer in front of the hit point and a
-  // neighbour's on its own.
-  int starts[5] = {own}, count = 1;
-  constexpr int kBeside[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
-  for (const auto& o : kBeside) {
-    const int x = sx + o[0], y = sy + o[1];
-    if (x < 0 || x >= seedColumns_ || y < 0 || y >= seedRows_) continue;
-    const int start = StartOf(x, y);
-    if (start < 0 || std::find(starts, starts + count, start) != starts + count) continue;
-    starts[count++] = start;
-    if (RayHit(start, origin, direction, p, n, hit) ||
-        BelowHit(start, origin, direction, p, n, hit))
-      return true;
-  }
-  return false;
 }
 
 double UvLookup::Period(int chart) const {

@@ -86,31 +86,28 @@ class UvLookup {
   // one's; else the nearest sample's. Found unless the mesh has no finite vertex.
   UvHit At(Vec3<double> p, Vec3<double> n) const;
 
-  // For the pixels of one camera instead: cuts [x0, x1) × [y0, y1) into seed squares about as
-  // wide as the image of one spacing, and finds each square's sample nearest the camera among
-  // those whose first triangle faces it (a square without one takes the nearest square's within
-  // two). A square's start (the triangle its middle pixel's ray meets, found by a walk from that
-  // sample's first triangle, else that triangle) and each triangle's records are made when a
-  // pixel first needs them, by whichever thread asks. The mesh's twins give the triangles across
-  // each edge (when it has none that fit, they are paired here). At is not to be used after this.
+  // For the pixels of one camera instead: indexes the intact triangles of `mesh` that face the
+  // camera by the pixels of [x0, x1) × [y0, y1) whose centres' rays meet them, each pixel keeping
+  // the first one along its ray (the lower index of equals). At is not to be used after this.
   void BuildForPixels(const TextureMesh& mesh, const CameraView<double>& camera, int x0, int y0,
                       int x1, int y1, const ParallelFor& parallel = nullptr);
   void BuildForPixels(TextureMesh&&, const CameraView<double>&, int, int, int, int,
                       const ParallelFor& = nullptr) = delete;
-  // The coordinates where pixel (i, j)'s ray meets the surface at p with unit outward normal n.
-  // A walk from the pixel's square's start crosses, triangle by triangle, the edge beyond which
-  // the ray's meeting with the plane lies (opposite its least barycentric coordinate) until the
-  // ray meets one inside: when that one faces within 60° of n and the meeting lies within a
-  // tenth of the spacing of p, its barycentric coordinates there give the pixel's. Else a walk
-  // in space toward p, on the planes, finds the triangle p lies over (or where it comes back to
-  // one it crossed, p lying beyond their edges); from there the ray's walk is tried again, then
-  // the triangles about that one's corners: the first along the ray that it meets inside, as
-  // above, else the one nearest p among those facing within 60° of n and within 1.5·spacing.
-  // Then the same from the starts of the four squares beside. A walk passes through a triangle
-  // that is not intact to the better of those beyond it, and gives up at a border, where none
-  // beyond is intact, or after 64 steps (8 along the ray). False, `hit` untouched, where nothing
-  // gives coordinates: then a lookup built by Build answers the query. The answer depends on the
-  // pixel, the point and the normal alone, never on which pixels were asked before.
+  // The coordinates where pixel (i, j)'s ray meets the surface at p with unit outward normal n:
+  // interpolated where the ray meets the pixel's triangle, when that faces within 60° of n and
+  // the meeting is within a tenth of the spacing of p; else on the nearest point of the triangles
+  // of the pixels up to 2 away (across and down) that face within 60° of n, when one is within
+  // 1.5·spacing. Else a walk across the mesh's edges from the pixel's triangle (or the first of
+  // those about it) toward p, on the triangles' planes, stops at the triangle p lies over (or
+  // where it comes back to one it crossed, p lying beyond their edges); of the triangles about
+  // that one's corners, the first along the ray that it meets inside, facing within 60° of n
+  // within a tenth of the spacing of p, else the one nearest p among those facing within 60° of
+  // n within 1.5·spacing, gives the coordinates. A walk passes through a triangle that is not
+  // intact to the better of those beyond it, and gives up at a border, where none beyond is
+  // intact, or after 64 steps. False, `hit` untouched, where nothing gives coordinates: then a
+  // lookup built by Build answers the query. The mesh's twins give the triangles across each
+  // edge (when it has none that fit, they are paired here). The answer depends on the pixel, the
+  // point and the normal alone, never on which pixels were asked before.
   bool AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit) const;
 
  private:
@@ -214,9 +211,9 @@ class UvLookup {
   // Whether mesh triangle `index` is intact (usable corners of one chart, not degenerate), and
   // then (b − a) × (c − a).
   bool Intact(int index, Vec3<double>& cross) const;
-  // The records of the triangles in keptTriangles_ (Triangle, TriangleUv, TrianglePlanes and
-  // the slack), in pieces that may run at once.
-  void FillRecords(const ParallelFor& parallel);
+  // The records of the triangles in keptTriangles_ (Triangle and TriangleUv; when `withPlanes`,
+  // the heights, TrianglePlanes and the slack), in pieces that may run at once.
+  void FillRecords(const ParallelFor& parallel, bool withPlanes);
   // Whether mesh triangle `index` is intact (as Intact), and then its Triangle (less the heights)
   // and TriangleUv.
   bool FillRecord(int index, Triangle& tri, TriangleUv& uv) const;
@@ -308,24 +305,40 @@ class UvLookup {
   static void FromRecord(const Triangle& tri, const TriangleUv& uv, const Vec3<double>& barycentric,
                          UvHit& hit);
 
-  // BuildForPixels: the pixels' rays and rectangle (x0, y0, x1, y1), the twins the walks cross by
-  // (the mesh's, or twins_ paired here), per vertex the first triangle at it, and per seed square
-  // (seedSize_ pixels wide, row by row from (x0, y0)) its vertex nearest the camera (or −1) and
-  // the triangle its pixels' walks start from (or −1).
+  // BuildForPixels: per pixel of the rectangle (row by row from (x0, y0)), the triangle its ray
+  // meets first, or −1, and the ray's parameter there along CameraDirection (perspective) or
+  // CameraView::forward (orthographic) from the pixel's origin; per kept triangle, its pixels'
+  // bounds (inclusive).
   CameraView<double> camera_{};
   PixelRays rays_;
-  int rect_[4] = {0, 0, 0, 0};
-  double pixelNear_ = 0.0;  // a tenth of the spacing
+  int rect_[4] = {0, 0, 0, 0};     // x0, y0, x1, y1: the kept triangles' pixels
+  int request_[4] = {0, 0, 0, 0};  // the pixels asked for; none until a build for pixels
+  double pixelNear_ = 0.0;         // a tenth of the spacing
+  std::vector<int> pixelTriangle_;
+  std::vector<double> pixelDepth_;
+  // Per kept triangle, its edge functions di·i + dj·j + at at pixel centres (ProjectToPixel's
+  // coordinates), all three ≥ 0 inside (inverse: 1 / di), and its pixels' bounds (inclusive,
+  // lo/hi [0] columns, [1] rows).
+  struct PixelEdges {
+    double di[3], dj[3], at[3], inverse[3];
+  };
+  struct PixelTriangle {
+    int index;  // in the mesh
+    CellRange bounds;
+    PixelEdges edges;
+  };
+  // Whether mesh triangle `index` is intact, faces the camera and its pixel bounds meet the
+  // rectangle; then what the rasterisation needs of it.
+  bool FacingPixels(int index, PixelTriangle& kept) const;
+  std::vector<Vec2<double>> projected_;  // per vertex: its pixel coordinates, or infinite
+  std::vector<PixelTriangle> pixelTriangles_;
+  std::vector<std::vector<PixelTriangle>> pixelPieces_;  // (while building)
+  std::vector<int> bandStart_, bandTriangles_;  // the kept triangles by row band, as Grid's cells
+
+  // The walks of the pixels the rasterisation leaves: the twins they cross by (the mesh's, or
+  // twins_ paired here).
   const std::vector<int>* twinsOf_ = nullptr;
   std::vector<int> twins_;
-  std::vector<int> cornerOf_;
-  int seedSize_ = 1, seedColumns_ = 0, seedRows_ = 0;
-  std::vector<int> seedVertex_;
-  std::vector<double> seedDepth_;
-  // Per seed square, its start once a pixel of it asked (StartOfSquare, the same whichever pixel
-  // asks first: a cache, changing no answer).
-  mutable std::unique_ptr<std::atomic<int>[]> starts_;
-  std::size_t startCapacity_ = 0;
   // Per mesh triangle, its records once a walk reached it (the same whichever walk does), and
   // their state: none, being made, intact, not intact.
   struct PixelRecord {
@@ -338,40 +351,17 @@ class UvLookup {
   // Triangle t's records, or null where it is not intact. Made in `own` when no walk made them
   // before, and kept for the others unless one is making them meanwhile.
   const PixelRecord* RecordOf(int t, PixelRecord& own) const;
-  // The start of the walks of seed square (sx, sy)'s pixels, or −1.
-  int StartOf(int sx, int sy) const;
-  // Per vertex, while building: the pixel it projects to (i −1 when it does not, lies beyond
-  // the rectangle or its first triangle faces away from the camera) and its depth along the
-  // camera's axis.
-  struct Projected {
-    int i, j;
-    double depth;
-  };
-  std::vector<Projected> projected_;
   // The triangle across edge `edge` of triangle t, or −1.
   int Across(int t, int edge) const;
-  // The start of seed square (sx, sy)'s pixels, or −1.
-  int StartOfSquare(int sx, int sy) const;
   // From triangle `start`, crossing the edge opposite the least barycentric coordinate of p's
   // projection on the plane (through a triangle that is not intact to the better of those
   // beyond it) until the projection lies inside: the triangle it stops at, or where it comes
   // back to one it crossed; −1 at a border, where neither beyond is intact, or after kWalkSteps
   // steps.
   int WalkToward(int start, const Vec3<double>& p) const;
-  // The same, for where the ray from `origin` along `direction` meets the planes: the triangle
-  // it meets inside, ahead of the origin, within `steps` steps, with the barycentric
-  // coordinates `l` and the ray's parameter `s` there; else −1.
-  // AtPixel's answers from a start: where the ray meets the mesh near it (AlongRay), when that
-  // faces n within a tenth of the spacing of p; from the triangle below p (WalkToward), the
-  // same, else its nearest point to p when it faces n within reach_; and both from the starts of
-  // the squares beside square (sx, sy), after the second from its own start `own`.
-  bool RayHit(int start, const Vec3<double>& origin, const Vec3<double>& direction,
-              const Vec3<double>& p, const Vec3<double>& n, UvHit& hit) const;
+  // From `start`, the coordinates the walk toward p gives (as AtPixel says), or false.
   bool BelowHit(int start, const Vec3<double>& origin, const Vec3<double>& direction,
                 const Vec3<double>& p, const Vec3<double>& n, UvHit& hit) const;
-  bool AtPixelElsewhere(int sx, int sy, int own, const Vec3<double>& origin,
-                        const Vec3<double>& direction, const Vec3<double>& p, const Vec3<double>& n,
-                        UvHit& hit) const;
   // Beyond triangle `broken` (not intact), reached from triangle `from`: the intact one of its
   // other neighbours whose least(Triangle) is greater (the lower index of equals), its records in
   // `record` (in `own` or kept); −1 where neither is intact.
@@ -382,9 +372,6 @@ class UvLookup {
   // and the barycentric coordinates `l`; false where they are not finite.
   static bool MeetsPlane(const Triangle& tri, const Vec3<double>& origin,
                          const Vec3<double>& direction, Vec3<double>& l, double& s);
-  // `met` points to its records (in `own` or kept).
-  int AlongRay(int start, const Vec3<double>& origin, const Vec3<double>& direction, int steps,
-               Vec3<double>& l, double& s, PixelRecord& own, const PixelRecord*& met) const;
 };
 
 }  // namespace fm

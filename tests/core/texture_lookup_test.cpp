@@ -672,6 +672,16 @@ bool OnSphere(const Ray<double>& ray, double radius, Vec3<double>& p) {
   return true;
 }
 
+// Where the ray leaves the sphere of `radius` about the origin, or false.
+bool LeavesSphere(const Ray<double>& ray, double radius, Vec3<double>& p) {
+  const double b = glm::dot(ray.origin, ray.direction);
+  const double c = glm::dot(ray.origin, ray.origin) - radius * radius;
+  const double disc = b * b - c;
+  if (!(disc > 0.0)) return false;
+  p = ray.origin + (-b + std::sqrt(disc)) * ray.direction;
+  return true;
+}
+
 std::vector<CameraView<double>> SphereCameras(int width, int height) {
   return {MakeCamera({0.4, -3.1, 1.0}, {0.0, 0.0, 0.0}, kUp, false, 45.0, 0.0, width, height),
           MakeCamera({2.5, -2.0, 0.8}, {0.0, 0.0, 0.0}, kUp, true, 0.0, 2.6, width, height)};
@@ -715,49 +725,91 @@ TEST(UvLookup, PixelsInterpolateWhereTheirRaysMeetTheMesh) {
     }
 }
 
-TEST(UvLookup, PixelOffTheMeshTakesTheNearestPointOfTheMeshBelowIt) {
-  // The surface a little outside the mesh: no pixel's ray meets the mesh within a tenth of the
-  // spacing of its hit point, so each takes the nearest point of the triangles about the one it
-  // lies over, which on a convex mesh is the nearest point of the whole mesh.
-  const TextureMesh mesh = IcoSphere();
+TEST(UvLookup, PixelOffItsTriangleTakesTheNearestOfItsNeighbours) {
+  // The surface a little outside the mesh: no pixel's own triangle is near enough, so each
+  // takes the nearest point of the triangles its neighbours' rays meet (2 pixels about it).
+  const TextureMesh mesh = UnitSphere();
   const CameraView<double> camera = SphereCameras(48, 36)[0];
   UvLookup lookup;
   lookup.BuildForPixels(mesh, camera, 0, 0, camera.width, camera.height);
+  auto nearestOf = [&](int k, Vec3<double> p, Vec3<double>& w) {
+    const auto& t = mesh.triangles[std::size_t(k)];
+    const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+    // Sampled finely: the nearest of a 200-step barycentric grid, within its spacing of exact.
+    double best = Infinity<double>();
+    for (int x = 0; x <= 200; ++x)
+      for (int y = 0; x + y <= 200; ++y) {
+        const Vec3<double> v(1.0 - (x + y) / 200.0, x / 200.0, y / 200.0);
+        const double d = glm::length(p - (v.x * a + v.y * b + v.z * c));
+        if (d < best) {
+          best = d;
+          w = v;
+        }
+      }
+    return best;
+  };
   int answered = 0;
-  for (int j = 0; j < camera.height; j += 2)
-    for (int i = 0; i < camera.width; i += 2) {
+  for (int j = 4; j < camera.height - 4; j += 3)
+    for (int i = 4; i < camera.width - 4; i += 3) {
       const Ray<double> ray = CameraRay(camera, i, j);
       Vec3<double> p;
       if (!OnSphere(ray, 1.03, p)) continue;
       const Vec3<double> n = glm::normalize(p);
       if (std::hypot(n.x, n.y) < 0.3 || glm::dot(n, -ray.direction) < 0.5) continue;
+      double bestDistance = Infinity<double>();
+      Vec2<double> expected(0.0);
+      for (int y = j - 2; y <= j + 2; ++y)
+        for (int x = i - 2; x <= i + 2; ++x) {
+          const Ray<double> r = CameraRay(camera, x, y);
+          double t;
+          Vec3<double> w;
+          const int k = CastRay(mesh, r.origin, r.direction, t, w);
+          if (k < 0 || !(glm::dot(FaceNormal(mesh, k), n) > 0.5)) continue;
+          const double d = nearestOf(k, p, w);
+          if (d < bestDistance) {
+            bestDistance = d;
+            expected = UvOn(mesh, k, w);
+          }
+        }
+      if (!(bestDistance < 0.15)) continue;
       UvHit hit;
       ASSERT_TRUE(lookup.AtPixel(i, j, p, n, hit)) << i << ", " << j;
-      EXPECT_EQ(hit.source, UvSource::Triangle);
-      // The reference: the nearest of a 100-step barycentric grid on every triangle near p, within
-      // its step of exact.
-      double best = Infinity<double>();
-      Vec2<double> expected(0.0);
-      for (int k = 0; k < int(mesh.triangles.size()); ++k) {
-        const auto& t = mesh.triangles[std::size_t(k)];
-        const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]],
-                           c = mesh.positions[t[2]];
-        if (glm::length(a - p) > 0.2) continue;
-        for (int x = 0; x <= 100; ++x)
-          for (int y = 0; x + y <= 100; ++y) {
-            const Vec3<double> w(1.0 - (x + y) / 100.0, x / 100.0, y / 100.0);
-            const double d = glm::length(p - (w.x * a + w.y * b + w.z * c));
-            if (d < best) {
-              best = d;
-              expected = UvOn(mesh, k, w);
-            }
-          }
-      }
+      // Within what the grid of the reference can tell apart (the coordinates change by about
+      // 0.1 over a triangle).
       EXPECT_NEAR(Unwrap(hit.uv.x, expected.x, 1.0), expected.x, 2e-3) << i << ", " << j;
       EXPECT_NEAR(hit.uv.y, expected.y, 2e-3) << i << ", " << j;
       ++answered;
     }
-  EXPECT_GT(answered, 60);
+  EXPECT_GT(answered, 40);
+}
+
+TEST(UvLookup, PixelNoTriangleAboutItPlacesIsPlacedByAWalk) {
+  // A hit on the far side of a sphere a little outside the mesh, its normal facing away from
+  // the camera: no triangle the rays about the pixel meet faces its way, and the ray meets none
+  // near the hit, so a walk across the mesh from the pixel's own triangle to the one below the
+  // hit places it at the nearest point, as the lookup by nearest triangle does.
+  const TextureMesh mesh = IcoSphere();
+  const CameraView<double> camera = SphereCameras(48, 36)[0];
+  UvLookup pixels;
+  pixels.BuildForPixels(mesh, camera, 0, 0, camera.width, camera.height);
+  const UvLookup nearest(mesh);
+  int placed = 0;
+  for (int j = 0; j < camera.height; j += 2)
+    for (int i = 0; i < camera.width; i += 2) {
+      const Ray<double> ray = CameraRay(camera, i, j);
+      Vec3<double> p;
+      if (!LeavesSphere(ray, 1.03, p)) continue;
+      const Vec3<double> n = glm::normalize(p);
+      if (std::hypot(n.x, n.y) < 0.3 || glm::dot(n, ray.direction) < 0.5) continue;
+      UvHit hit;
+      if (!pixels.AtPixel(i, j, p, n, hit)) continue;  // a walk longer than it may go
+      const UvHit expected = nearest.At(p, n);
+      ASSERT_EQ(expected.source, UvSource::Triangle);
+      EXPECT_NEAR(Unwrap(hit.uv.x, expected.uv.x, 1.0), expected.uv.x, 1e-12) << i << ", " << j;
+      EXPECT_NEAR(hit.uv.y, expected.uv.y, 1e-12) << i << ", " << j;
+      ++placed;
+    }
+  EXPECT_GT(placed, 40);
 }
 
 TEST(UvLookup, PixelFindsNothingFacingAwayFarOrOutsideItsRectangle) {
@@ -783,15 +835,17 @@ TEST(UvLookup, PixelFindsNothingFacingAwayFarOrOutsideItsRectangle) {
 }
 
 // Asks every lookup about each pixel of `camera` whose ray meets the unit sphere, at the hit
-// point with the sphere's normal, and expects the same answers, bit for bit, as the first's; the
+// point with the sphere's normal (or, when `far`, where it leaves the sphere of radius 1.03,
+// which only walks place), and expects the same answers, bit for bit, as the first's; the
 // number of pixels the first answers.
 int ExpectSamePixelAnswers(const std::vector<const UvLookup*>& lookups,
-                           const CameraView<double>& camera) {
+                           const CameraView<double>& camera, bool far = false) {
   int found = 0;
   for (int j = 0; j < camera.height; ++j)
     for (int i = 0; i < camera.width; ++i) {
+      const Ray<double> ray = CameraRay(camera, i, j);
       Vec3<double> p;
-      if (!OnSphere(CameraRay(camera, i, j), 1.0, p)) continue;
+      if (!(far ? LeavesSphere(ray, 1.03, p) : OnSphere(ray, 1.0, p))) continue;
       const Vec3<double> n = glm::normalize(p);
       UvHit first;
       const bool answered = lookups[0]->AtPixel(i, j, p, n, first);
@@ -862,21 +916,25 @@ TEST(UvLookup, LookupBuiltAgainAnswersAsAFreshOne) {
 }
 
 TEST(UvLookup, PixelAnswersDoNotDependOnWhoAsksFirst) {
-  // The lookup makes its triangles' records and its squares' starts as the pixels ask for them:
-  // asked in raster order, backwards, or from four threads at once, it gives the same bits.
+  // The walks make their triangles' records as the pixels ask for them: asked in raster order,
+  // backwards, or from four threads at once, the lookup gives the same bits.
   const TextureMesh mesh = IcoSphere();
   const CameraView<double> camera = SphereCameras(96, 72)[0];
   struct Query {
     int i, j;
     Vec3<double> p;
   };
+  // Every pixel's hit on the sphere, and where its ray leaves the sphere of radius 1.03, which
+  // walks place.
   std::vector<Query> queries;
   for (int j = 0; j < camera.height; ++j)
     for (int i = 0; i < camera.width; ++i) {
+      const Ray<double> ray = CameraRay(camera, i, j);
       Vec3<double> p;
-      if (OnSphere(CameraRay(camera, i, j), 1.0, p)) queries.push_back({i, j, p});
+      if (OnSphere(ray, 1.0, p)) queries.push_back({i, j, p});
+      if (LeavesSphere(ray, 1.03, p)) queries.push_back({i, j, p});
     }
-  ASSERT_GT(queries.size(), 2000u);
+  ASSERT_GT(queries.size(), 4000u);
   auto answer = [&](const UvLookup& lookup, std::size_t q, UvHit& hit) {
     return lookup.AtPixel(queries[q].i, queries[q].j, queries[q].p, glm::normalize(queries[q].p),
                           hit);
@@ -926,6 +984,7 @@ TEST(UvLookup, PixelLookupPairsTheTwinsWhenTheMeshHasNone) {
   b.BuildForPixels(without, camera, 0, 0, 64, 48);
   c.BuildForPixels(misfit, camera, 0, 0, 64, 48);
   EXPECT_GT(ExpectSamePixelAnswers({&a, &b, &c}, camera), 900);
+  EXPECT_GT(ExpectSamePixelAnswers({&a, &b, &c}, camera, /*far=*/true), 300);
 }
 
 TEST(UvLookup, PixelBesideAFoldTakesTheLayerItsHitIsOn) {
