@@ -190,8 +190,8 @@ int main(int argc, char** argv) {
         pixelLookups[k].BuildForPixels(textured.textured[k].mesh, sized.camera, lo[0], lo[1],
                                        hi[0] + 1, hi[1] + 1);
     });
-    // Built afresh each time: the lookup makes a triangle's records and a seed square's start
-    // when a pixel first needs them, so the queries of a lookup asked before would cost less.
+    // Built afresh each time: the lookup makes the records its walks read when a pixel first
+    // needs them, so the queries of a lookup asked before could cost less.
     std::size_t settled = 0;
     const double pixelMs =
         MedianMs(opt.repeat,

@@ -413,19 +413,11 @@ bool UvLookup::Intact(int index, Vec3<double>& cross) const {
   return n2 > 0.0 && IsFinite(n2);
 }
 
-bool UvLookup::FillRecord(int index, Triangle& tri, TriangleUv& uv) const {
+void UvLookup::FillRecord(int index, Vec3<double> cross, Triangle& tri, TriangleUv& uv) const {
   const TextureMesh& mesh = *mesh_;
   const auto& t = mesh.triangles[std::size_t(index)];
-  const int n = int(mesh.positions.size());
-  for (int k = 0; k < 3; ++k)
-    if (t[k] < 0 || t[k] >= n || !usable_[std::size_t(t[k])]) return false;
-  const int chart = mesh.charts[std::size_t(t[0])];
-  if (mesh.charts[std::size_t(t[1])] != chart || mesh.charts[std::size_t(t[2])] != chart)
-    return false;
   const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
-  const Vec3<double> cross = glm::cross(b - a, c - a);
   const double n2 = glm::dot(cross, cross);
-  if (!(n2 > 0.0) || !IsFinite(n2)) return false;
   // The gradients of the barycentric coordinates: (e2 × N, N × e1) / |N|², N = e1 × e2 (by
   // reciprocals: two divisions a record rather than nine).
   const double inverse = 1.0 / n2;
@@ -434,16 +426,16 @@ bool UvLookup::FillRecord(int index, Triangle& tri, TriangleUv& uv) const {
   tri.g1 = glm::cross(c - a, cross) * inverse;
   tri.g2 = glm::cross(cross, b - a) * inverse;
   for (int k = 0; k < 3; ++k) uv.v[k] = t[k];
-  uv.chart = chart;
-  uv.period = Period(chart);
+  uv.chart = mesh.charts[std::size_t(t[0])];
+  uv.period = Period(uv.chart);
   uv.ua = mesh.uvs[std::size_t(t[0])];
   const Vec2<double> ub = mesh.uvs[std::size_t(t[1])], uc = mesh.uvs[std::size_t(t[2])];
   uv.db = {Unwrap(ub.x, uv.ua.x, uv.period) - uv.ua.x, ub.y - uv.ua.y};
   uv.dc = {Unwrap(uc.x, uv.ua.x, uv.period) - uv.ua.x, uc.y - uv.ua.y};
-  return true;
 }
 
 void UvLookup::FillRecords(const ParallelFor& parallel, bool withPlanes) {
+  const TextureMesh& mesh = *mesh_;
   const std::size_t kept = keptTriangles_.size();
   triangles_.resize(kept);
   planes_.resize(withPlanes ? kept : 0);
@@ -456,9 +448,11 @@ void UvLookup::FillRecords(const ParallelFor& parallel, bool withPlanes) {
     double reach = 0.0, ratio = 0.0;  // kept apart until the end: neighbours share cache lines
     for (std::size_t i = first; i < last; ++i) {
       Triangle& tri = triangles_[i];
-      FillRecord(keptTriangles_[i], tri, triangleUvs_[i]);  // intact: kept
+      const auto& t = mesh.triangles[std::size_t(keptTriangles_[i])];
+      const Vec3<double> a = mesh.positions[t[0]];
+      FillRecord(keptTriangles_[i], glm::cross(mesh.positions[t[1]] - a, mesh.positions[t[2]] - a),
+                 tri, triangleUvs_[i]);
       if (!withPlanes) continue;  // AtPixel reads neither the heights nor the planes
-      const Vec3<double> a = tri.a;
       tri.heights[0] = 1.0 / glm::length(tri.g1 + tri.g2);
       tri.heights[1] = 1.0 / glm::length(tri.g1);
       tri.heights[2] = 1.0 / glm::length(tri.g2);
@@ -882,20 +876,26 @@ const UvLookup::PixelRecord* UvLookup::RecordOf(int t, PixelRecord& own) const {
   if (now == kRecordIntact) return &records_[std::size_t(t)];
   if (now == kRecordBroken) return nullptr;
   unsigned char expected = kRecordNone;
+  Vec3<double> cross;
+  const bool intact = Intact(t, cross);
   if (now == kRecordNone &&
       state.compare_exchange_strong(expected, kRecordMaking, std::memory_order_acquire)) {
     PixelRecord& kept = records_[std::size_t(t)];
-    const bool intact = FillRecord(t, kept.tri, kept.uv);
+    if (intact) FillRecord(t, cross, kept.tri, kept.uv);
     state.store(intact ? kRecordIntact : kRecordBroken, std::memory_order_release);
     return intact ? &kept : nullptr;
   }
   // Another walk is making them.
-  return FillRecord(t, own.tri, own.uv) ? &own : nullptr;
+  if (!intact) return nullptr;
+  FillRecord(t, cross, own.tri, own.uv);
+  return &own;
 }
+
+namespace {
 
 // The edge opposite the least of barycentric coordinates (x, y, z): 1 (from corner 1 to 2) for
 // x, 2 for y, 0 for z.
-static int EdgeBeyond(double x, double y, double z, double& least) {
+int EdgeBeyond(double x, double y, double z, double& least) {
   if (x <= y && x <= z) {
     least = x;
     return 1;
@@ -907,6 +907,8 @@ static int EdgeBeyond(double x, double y, double z, double& least) {
   least = z;
   return 0;
 }
+
+}  // namespace
 
 int UvLookup::Across(int t, int edge) const {
   const int twin = (*twinsOf_)[std::size_t(3 * t + edge)];

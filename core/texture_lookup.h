@@ -214,9 +214,9 @@ class UvLookup {
   // The records of the triangles in keptTriangles_ (Triangle and TriangleUv; when `withPlanes`,
   // the heights, TrianglePlanes and the slack), in pieces that may run at once.
   void FillRecords(const ParallelFor& parallel, bool withPlanes);
-  // Whether mesh triangle `index` is intact (as Intact), and then its Triangle (less the heights)
-  // and TriangleUv.
-  bool FillRecord(int index, Triangle& tri, TriangleUv& uv) const;
+  // Intact mesh triangle `index`'s Triangle (less the heights) and TriangleUv, from its
+  // (b − a) × (c − a).
+  void FillRecord(int index, Vec3<double> cross, Triangle& tri, TriangleUv& uv) const;
   void FillVertices();
   // Lists the kept triangles in their fine cells; when `marked`, only in vertex cells marked near
   // a point query.
