@@ -206,8 +206,7 @@ int main(int argc, char** argv) {
                          pixelLookups[std::size_t(lookupOf[std::size_t(queryObject[q])])].AtPixel(
                              queryPixel[q].first, queryPixel[q].second, queries[q].first,
                              queries[q].second, hit);
-                 }) -
-        pixelBuildMs;
+                 });
 
     const char* name = std::strrchr(opt.clip.c_str(), '/');
     name = name ? name + 1 : opt.clip.c_str();
@@ -225,8 +224,11 @@ int main(int argc, char** argv) {
     std::printf("  (removed, with depth+normal+id  %9.2f ms)\n", buffersMs);
     std::printf("  ApplyTextures alone             %9.2f ms\n", std::max(passMs - copyMs, 0.0));
     std::printf("  one thread: BuildForPixels      %9.2f ms\n", pixelBuildMs);
+    // The queries' share of a build and its queries: the build's median taken out, at least 0
+    // (the two medians come from different runs).
+    const double queryMs = std::max(pixelMs - pixelBuildMs, 0.0);
     std::printf("  one thread: AtPixel             %9.2f ms = %.0f ns a pixel (%zu settled)\n",
-                pixelMs, 1e6 * pixelMs / double(std::max<std::size_t>(queries.size(), 1)), settled);
+                queryMs, 1e6 * queryMs / double(std::max<std::size_t>(queries.size(), 1)), settled);
     std::printf("  one thread: UvLookup::Build     %9.2f ms (whole meshes)\n", buildMs);
     std::printf("  one thread: UvLookup::At        %9.2f ms = %.0f ns a pixel (%zu found)\n",
                 lookupMs, 1e6 * lookupMs / double(std::max<std::size_t>(queries.size(), 1)), found);

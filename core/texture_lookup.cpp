@@ -839,19 +839,14 @@ bool UvLookup::AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit)
   double best2 = reach_ * reach_;
   int nearest = -1;
   Vec3<double> barycentric(0.0);
-  const std::vector<Vec3<double>>& positions = mesh_->positions;
   for (int y = std::max(j - kAround, rect_[1]); y <= std::min(j + kAround, rect_[3] - 1); ++y)
     for (int x = std::max(i - kAround, rect_[0]); x <= std::min(i + kAround, rect_[2] - 1); ++x) {
       const int t = pixelTriangle_[at(x, y)];
       if (t < 0 || std::find(seen, seen + seenCount, t) != seen + seenCount) continue;
       seen[seenCount++] = t;
       if (!facing(t)) continue;
-      const int* v = triangleUvs_[std::size_t(t)].v;
-      const Vec3<double> a = positions[std::size_t(v[0])], b = positions[std::size_t(v[1])],
-                         c = positions[std::size_t(v[2])];
-      const Vec3<double> w = ClosestBarycentric(p, a, b, c);
-      const Vec3<double> d = p - (a + w.y * (b - a) + w.z * (c - a));
-      const double d2 = glm::dot(d, d);
+      Vec3<double> w;
+      const double d2 = ClosestOn(triangleUvs_[std::size_t(t)].v, p, w);
       if (d2 < best2 || (d2 == best2 && t < nearest)) {
         best2 = d2;
         nearest = t;
@@ -1035,16 +1030,11 @@ bool UvLookup::BelowHit(int start, const Vec3<double>& origin, const Vec3<double
   double best2 = reach_ * reach_;
   int nearest = -1;
   Vec3<double> barycentric(0.0);
-  const std::vector<Vec3<double>>& positions = mesh_->positions;
   for (int k = 0; k < count; ++k) {
     const PixelRecord* record = RecordOf(around[k], own);
     if (!record || !(glm::dot(record->tri.normal, n) > kTriangleAgreement)) continue;
-    const int* v = record->uv.v;
-    const Vec3<double> a = positions[std::size_t(v[0])], b = positions[std::size_t(v[1])],
-                       c = positions[std::size_t(v[2])];
-    const Vec3<double> w = ClosestBarycentric(p, a, b, c);
-    const Vec3<double> d = p - (a + w.y * (b - a) + w.z * (c - a));
-    const double d2 = glm::dot(d, d);
+    Vec3<double> w;
+    const double d2 = ClosestOn(record->uv.v, p, w);
     if (d2 < best2) {
       best2 = d2;
       nearest = around[k];
@@ -1162,15 +1152,8 @@ int UvLookup::NearestTriangle(const CellRange& cells, const Probe& probe, double
   if (search.least.inside) return nearest;
   // The least bound is not a distance: measure, then measure every triangle whose bound is
   // below the distance found (rare: p projects into none of them, as beside a crease).
-  const Vec3<double> p = probe.p;
-  const std::vector<Vec3<double>>& positions = mesh_->positions;
   auto exact = [&](int t, Vec3<double>& w) {
-    const int* v = triangleUvs_[std::size_t(t)].v;
-    const Vec3<double> a = positions[std::size_t(v[0])], b = positions[std::size_t(v[1])],
-                       c = positions[std::size_t(v[2])];
-    w = ClosestBarycentric(p, a, b, c);
-    const Vec3<double> d = p - (a + w.y * (b - a) + w.z * (c - a));
-    return glm::dot(d, d);
+    return ClosestOn(triangleUvs_[std::size_t(t)].v, probe.p, w);
   };
   double best2 = exact(nearest, barycentric);
   const int first = nearest;
@@ -1231,6 +1214,15 @@ UvHit UvLookup::At(Vec3<double> p, Vec3<double> n) const {
     }
   }
   return FromSamples(p, n);
+}
+
+double UvLookup::ClosestOn(const int* v, const Vec3<double>& p, Vec3<double>& w) const {
+  const std::vector<Vec3<double>>& positions = mesh_->positions;
+  const Vec3<double> a = positions[std::size_t(v[0])], b = positions[std::size_t(v[1])],
+                     c = positions[std::size_t(v[2])];
+  w = ClosestBarycentric(p, a, b, c);
+  const Vec3<double> d = p - (a + w.y * (b - a) + w.z * (c - a));
+  return glm::dot(d, d);
 }
 
 void UvLookup::FromTriangle(int t, Vec3<double> w, UvHit& hit) const {

@@ -301,6 +301,9 @@ class UvLookup {
   Grid vertexGrid_;
   TriangleCells triangleCells_;
 
+  // The squared distance from p to the nearest point of the triangle with corners v[0..2], and
+  // that point's barycentric coordinates `w`.
+  double ClosestOn(const int* v, const Vec3<double>& p, Vec3<double>& w) const;
   // FromTriangle's answer from a triangle's records.
   static void FromRecord(const Triangle& tri, const TriangleUv& uv, const Vec3<double>& barycentric,
                          UvHit& hit);

@@ -989,9 +989,9 @@ TEST(UvLookup, PixelLookupPairsTheTwinsWhenTheMeshHasNone) {
 
 TEST(UvLookup, PixelBesideAFoldTakesTheLayerItsHitIsOn) {
   // Two spheres in one mesh, one before the other from the camera: where the near one's rim
-  // hides part of the far one, a seed square's nearest sample may be on the near sphere while a
-  // pixel of it sees the far one. Such a pixel still gets the far sphere's coordinates (or none,
-  // for the lookup by nearest triangle to give); a pixel of the near sphere gets the near one's.
+  // hides part of the far one, the triangles about a pixel that sees the far sphere include the
+  // near sphere's. Such a pixel still gets the far sphere's coordinates (or none, for the lookup
+  // by nearest triangle to give); a pixel of the near sphere gets the near one's.
   const TextureMesh unit = IcoSphere();
   TextureMesh mesh;
   mesh.spacing = 0.05;
@@ -1037,7 +1037,7 @@ TEST(UvLookup, PixelBesideAFoldTakesTheLayerItsHitIsOn) {
       UvHit hit;
       if (!lookup.AtPixel(i, j, p, n, hit)) continue;
       EXPECT_EQ(hit.chart, sphere) << i << ", " << j;
-      // Near the near sphere's image, where its samples seed the squares.
+      // Within a few pixels of the near sphere's rim.
       const Vec3<double> toNear = glm::normalize(centres[0] - ray.origin);
       if (sphere == 1 && glm::dot(toNear, ray.direction) > std::cos(0.14)) ++far;
       near += sphere == 0;
