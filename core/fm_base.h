@@ -28,6 +28,26 @@ template <class T> FM_CPU_GPU inline T Infinity() { return std::numeric_limits<T
 template <class T> FM_CPU_GPU inline T Epsilon() { return std::numeric_limits<T>::epsilon(); }
 template <class T> FM_CPU_GPU inline bool IsFinite(T x) { return std::isfinite(x); }
 
+// ⌊x⌋, ⌈x⌉ and x rounded half away from zero, as std::floor, std::ceil and std::round give them
+// (but for the sign of a zero), from x truncated: a few operations where the processor has no
+// rounding instruction (the x86-64 baseline), against the library's bit tests. From 2^52 on a
+// double is whole and is returned as it is, as are infinities and NaN.
+FM_CPU_GPU inline double FloorOf(double x) {
+  if (!(Abs(x) < 0x1p52)) return x;
+  const double t = double(static_cast<long long>(x));
+  return t > x ? t - 1.0 : t;
+}
+FM_CPU_GPU inline double CeilOf(double x) {
+  if (!(Abs(x) < 0x1p52)) return x;
+  const double t = double(static_cast<long long>(x));
+  return t < x ? t + 1.0 : t;
+}
+FM_CPU_GPU inline double RoundOf(double x) {
+  if (!(Abs(x) < 0x1p52)) return x;
+  const double t = double(static_cast<long long>(x)), rest = x - t;  // exact
+  return rest >= 0.5 ? t + 1.0 : rest <= -0.5 ? t - 1.0 : t;
+}
+
 template <class T> FM_CPU_GPU inline void Swap(T& a, T& b) {
   T t = a;
   a = b;

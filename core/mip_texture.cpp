@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <numbers>
 #include <utility>
 
@@ -51,7 +52,7 @@ namespace {
 // The coordinate brought into [0, 1] the wrap's way, so that texel indices stay small whatever
 // it is.
 double Wrapped(double coordinate, TextureWrap wrap) {
-  return wrap == TextureWrap::Periodic ? coordinate - std::floor(coordinate)
+  return wrap == TextureWrap::Periodic ? coordinate - FloorOf(coordinate)
                                        : Clamp(coordinate, 0.0, 1.0);
 }
 
@@ -77,21 +78,16 @@ inline Span SpanOf(double c, int size, TextureWrap wrap) {
   return {first, second, x - double(lower)};
 }
 
-// A texel's four channels, filtered together.
-struct Rgba {
-  float c[4];
-};
+// A texel's four channels, filtered together: four floats in one register (GCC's and Clang's
+// vector extension), each lane rounded as its scalar expression would be.
+typedef float Rgba __attribute__((vector_size(16)));
 
 // a + w·(b − a), channel by channel.
-inline Rgba Lerp(const Rgba& a, const Rgba& b, float w) {
-  Rgba out;
-  for (int c = 0; c < 4; ++c) out.c[c] = a.c[c] + w * (b.c[c] - a.c[c]);
-  return out;
-}
+inline Rgba Lerp(Rgba a, Rgba b, float w) { return a + Rgba{w, w, w, w} * (b - a); }
 
 inline Rgba Load(const float* texel) {
   Rgba out;
-  for (int c = 0; c < 4; ++c) out.c[c] = texel[c];
+  std::memcpy(&out, texel, sizeof out);
   return out;
 }
 
@@ -150,7 +146,7 @@ Vec3<double> MipTexture::Sample(double s, double t, double dsdx, double dtdx, do
       colour = Lerp(fine, coarse, float(fraction));
     }
   }
-  return {colour.c[0], colour.c[1], colour.c[2]};
+  return {colour[0], colour[1], colour[2]};
 }
 
 }  // namespace fm

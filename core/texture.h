@@ -74,7 +74,7 @@ inline Vec2<double> ChartUv(const Chart& chart, Vec3<double> local) {
 // the whole chart. A period of 0 means no seam.
 inline double Unwrap(double u, double reference, double period) {
   if (!(period > 0.0)) return u;
-  return u - period * std::round((u - reference) / period);
+  return u - period * RoundOf((u - reference) / period);
 }
 
 // The advected samples of one textured object at one frame, in world coordinates. Every vertex

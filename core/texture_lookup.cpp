@@ -630,35 +630,57 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
               }
             });
   // Intact triangles facing the camera whose projection's pixel bounds meet the rectangle, in
-  // pieces that may run at once, then in the mesh's order.
-  const int pieces = PieceCount(parallel, mesh.triangles.size());
-  pixelPieces_.resize(std::size_t(pieces));
-  RunPieces(parallel, pieces, mesh.triangles.size(),
-            [&](int piece, std::size_t first, std::size_t last) {
-              // Filled apart and put back, its storage kept (as FillTriangles' pairs).
-              std::vector<PixelTriangle> out = std::move(pixelPieces_[std::size_t(piece)]);
-              out.clear();
-              for (int index = int(first); index < int(last); ++index) {
-                PixelTriangle kept;
-                if (FacingPixels(index, kept)) out.push_back(kept);
-              }
-              pixelPieces_[std::size_t(piece)] = std::move(out);
-            });
-  // The rectangle shrinks to the kept triangles' pixels: the rest can hold no triangle.
-  int bounds[4] = {rect_[2], rect_[3], rect_[0] - 1, rect_[1] - 1};
-  for (const std::vector<PixelTriangle>& piece : pixelPieces_)
-    for (const PixelTriangle& kept : piece) {
-      pixelTriangles_.push_back(kept);
-      keptTriangles_.push_back(kept.index);
-      for (int a = 0; a < 2; ++a) {
-        bounds[a] = std::min(bounds[a], kept.bounds.lo[a]);
-        bounds[a + 2] = std::max(bounds[a + 2], kept.bounds.hi[a]);
-      }
+  // the mesh's order: which they are and how many each piece of the mesh has, then their
+  // records, each piece writing its own run of them (pieces that may run at once).
+  const std::size_t triangleCount = mesh.triangles.size();
+  const int pieces = PieceCount(parallel, triangleCount);
+  keptForPixels_.resize(triangleCount);
+  pieceStart_.assign(std::size_t(pieces) + 1, 0);
+  RunPieces(parallel, pieces, triangleCount, [&](int piece, std::size_t first, std::size_t last) {
+    std::size_t count = 0;
+    for (std::size_t index = first; index < last; ++index) {
+      const bool keep = KeptForPixels(int(index));
+      keptForPixels_[index] = keep;
+      count += keep;
     }
-  if (pixelTriangles_.empty()) {
+    pieceStart_[std::size_t(piece) + 1] = count;
+  });
+  for (int piece = 0; piece < pieces; ++piece)
+    pieceStart_[std::size_t(piece) + 1] += pieceStart_[std::size_t(piece)];
+  const std::size_t kept = pieceStart_[std::size_t(pieces)];
+  if (kept == 0) {
     rect_[2] = rect_[0];
     return;
   }
+  pixelTriangles_.resize(kept);
+  keptTriangles_.resize(kept);
+  triangles_.resize(kept);
+  triangleUvs_.resize(kept);
+  // Per piece, its triangles' pixels (as rect_, inclusive): the rectangle shrinks to theirs, since
+  // the rest can hold no triangle.
+  pieceBounds_.resize(std::size_t(pieces));
+  RunPieces(parallel, pieces, triangleCount, [&](int piece, std::size_t first, std::size_t last) {
+    std::array<int, 4> bounds = {rect_[2], rect_[3], rect_[0] - 1, rect_[1] - 1};
+    std::size_t k = pieceStart_[std::size_t(piece)];
+    for (std::size_t index = first; index < last; ++index) {
+      if (!keptForPixels_[index]) continue;
+      PixelTriangle& triangle = pixelTriangles_[k];
+      FillPixelTriangle(int(index), triangle, triangles_[k], triangleUvs_[k]);
+      keptTriangles_[k] = int(index);
+      for (int a = 0; a < 2; ++a) {
+        bounds[std::size_t(a)] = std::min(bounds[std::size_t(a)], triangle.bounds.lo[a]);
+        bounds[std::size_t(a) + 2] = std::max(bounds[std::size_t(a) + 2], triangle.bounds.hi[a]);
+      }
+      ++k;
+    }
+    pieceBounds_[std::size_t(piece)] = bounds;
+  });
+  int bounds[4] = {rect_[2], rect_[3], rect_[0] - 1, rect_[1] - 1};
+  for (const std::array<int, 4>& b : pieceBounds_)
+    for (int a = 0; a < 2; ++a) {
+      bounds[a] = std::min(bounds[a], b[std::size_t(a)]);
+      bounds[a + 2] = std::max(bounds[a + 2], b[std::size_t(a) + 2]);
+    }
   // The rays of every pixel asked for: the walks serve those beyond the triangles' pixels too.
   rays_ = PixelRays(camera, rect_[0], rect_[1], rect_[2], rect_[3]);
   const int asked[4] = {rect_[0], rect_[1], rect_[2], rect_[3]};
@@ -671,7 +693,6 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
   // each band of Rasterise clears its own rows.
   pixelTriangle_.resize(pixels);
   pixelDepth_.resize(pixels);
-  FillRecords(parallel, /*withPlanes=*/false);
   Rasterise(parallel);
   // For the pixels the rasterisation leaves, walks across the mesh: the triangles across each
   // edge, and each triangle's records as a walk first reaches it.
@@ -681,7 +702,6 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
     twins_ = HalfEdgeTwins(mesh.triangles);
     twinsOf_ = &twins_;
   }
-  const std::size_t triangleCount = mesh.triangles.size();
   if (recordCapacity_ < triangleCount) {
     recordCapacity_ = triangleCount;
     recordState_ = std::make_unique<std::atomic<unsigned char>[]>(triangleCount);
@@ -692,32 +712,81 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
   std::copy(asked, asked + 4, request_);
 }
 
-bool UvLookup::FacingPixels(int index, PixelTriangle& kept) const {
+namespace {
+
+// The pixel centres of the rectangle [rect[0], rect[2]) × [rect[1], rect[3]) within the bounds of
+// the projected corners (inclusive, lo/hi [0] columns, [1] rows): false where there is none.
+inline bool CentresWithin(const Vec2<double>& pa, const Vec2<double>& pb, const Vec2<double>& pc,
+                          const int* rect, int lo[2], int hi[2]) {
+  const double low[2] = {CeilOf(Min(pa.x, Min(pb.x, pc.x))), CeilOf(Min(pa.y, Min(pb.y, pc.y)))};
+  const double high[2] = {FloorOf(Max(pa.x, Max(pb.x, pc.x))), FloorOf(Max(pa.y, Max(pb.y, pc.y)))};
+  for (int a = 0; a < 2; ++a) {
+    const double l = Max(low[a], double(rect[a])), h = Min(high[a], double(rect[a + 2] - 1));
+    if (!(l <= h)) return false;
+    lo[a] = int(l);
+    hi[a] = int(h);
+  }
+  return true;
+}
+
+// Twice the signed area of the projected triangle, in pixels: negative for one facing the camera
+// (pixel rows run down).
+double ProjectedArea(const Vec2<double>& pa, const Vec2<double>& pb, const Vec2<double>& pc) {
+  return (pb.x - pa.x) * (pc.y - pa.y) - (pb.y - pa.y) * (pc.x - pa.x);
+}
+
+}  // namespace
+
+bool UvLookup::KeptForPixels(int index) const {
   const TextureMesh& mesh = *mesh_;
-  Vec3<double> cross;
-  if (!Intact(index, cross)) return false;
   const auto& t = mesh.triangles[std::size_t(index)];
-  const Vec3<double> toward =
-      camera_.orthographic ? -camera_.forward : camera_.position - mesh.positions[t[0]];
-  if (!(glm::dot(cross, toward) > 0.0)) return false;
+  const int n = int(mesh.positions.size());
+  for (int k = 0; k < 3; ++k)
+    if (t[k] < 0 || t[k] >= n) return false;
+  // On the projection first, which costs less than the tests in space. Its area is
+  // dot((b − a) × (c − a), eye − a) times a negative factor (a positive one over the three
+  // depths, for a perspective camera): one positive by far more than the projection's rounding
+  // is a face turned away, which the test in space below would find.
   const Vec2<double> pa = projected_[t[0]], pb = projected_[t[1]], pc = projected_[t[2]];
   if (!(IsFinite(pa.x) && IsFinite(pb.x) && IsFinite(pc.x))) return false;
-  const double lo[2] = {std::ceil(Min(pa.x, Min(pb.x, pc.x))),
-                        std::ceil(Min(pa.y, Min(pb.y, pc.y)))};
-  const double hi[2] = {std::floor(Max(pa.x, Max(pb.x, pc.x))),
-                        std::floor(Max(pa.y, Max(pb.y, pc.y)))};
-  for (int a = 0; a < 2; ++a) {
-    const double l = Max(lo[a], double(rect_[a])), h = Min(hi[a], double(rect_[a + 2] - 1));
-    if (!(l <= h)) return false;
-    kept.bounds.lo[a] = int(l);
-    kept.bounds.hi[a] = int(h);
-  }
+  const double area = ProjectedArea(pa, pb, pc);
+  if (!(area != 0.0) || !IsFinite(area)) return false;
+  const double extent = std::fabs(pb.x - pa.x) + std::fabs(pb.y - pa.y) + std::fabs(pc.x - pa.x) +
+                        std::fabs(pc.y - pa.y);
+  if (area > 1e-6 * extent * extent) return false;
+  // A pixel centre of the rectangle within its bounds: ⌈least⌉, or the rectangle's first, no more
+  // than the greatest and within the rectangle, across and down (CentresWithin, less the floors
+  // it needs only for the range).
+  const double column = Max(CeilOf(Min(pa.x, Min(pb.x, pc.x))), double(rect_[0]));
+  if (!(column <= Max(pa.x, Max(pb.x, pc.x)) && column <= double(rect_[2] - 1))) return false;
+  const double row = Max(CeilOf(Min(pa.y, Min(pb.y, pc.y))), double(rect_[1]));
+  if (!(row <= Max(pa.y, Max(pb.y, pc.y)) && row <= double(rect_[3] - 1))) return false;
+  // Intact (its corners, usable since they project, of one chart, and not degenerate) and facing
+  // the camera.
+  const std::vector<int>& charts = mesh.charts;
+  if (charts[std::size_t(t[1])] != charts[std::size_t(t[0])] ||
+      charts[std::size_t(t[2])] != charts[std::size_t(t[0])])
+    return false;
+  const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+  const Vec3<double> cross = glm::cross(b - a, c - a);
+  const double n2 = glm::dot(cross, cross);
+  if (!(n2 > 0.0 && IsFinite(n2))) return false;
+  const Vec3<double> toward = camera_.orthographic ? -camera_.forward : camera_.position - a;
+  return glm::dot(cross, toward) > 0.0;
+}
+
+void UvLookup::FillPixelTriangle(int index, PixelTriangle& kept, Triangle& tri,
+                                 TriangleUv& uv) const {
+  const TextureMesh& mesh = *mesh_;
+  const auto& t = mesh.triangles[std::size_t(index)];
+  const Vec3<double> a = mesh.positions[t[0]];
+  FillRecord(index, glm::cross(mesh.positions[t[1]] - a, mesh.positions[t[2]] - a), tri, uv);
+  const Vec2<double> pa = projected_[t[0]], pb = projected_[t[1]], pc = projected_[t[2]];
+  CentresWithin(pa, pb, pc, rect_, kept.bounds.lo, kept.bounds.hi);
   kept.bounds.lo[2] = kept.bounds.hi[2] = 0;
   // Its edge functions over pixel centres, each ≥ 0 on the inner side (an edge two triangles
   // share counts for both).
-  const double area = (pb.x - pa.x) * (pc.y - pa.y) - (pb.y - pa.y) * (pc.x - pa.x);
-  if (!(area != 0.0) || !IsFinite(area)) return false;
-  const double sign = area > 0.0 ? 1.0 : -1.0;
+  const double sign = ProjectedArea(pa, pb, pc) > 0.0 ? 1.0 : -1.0;
   const Vec2<double> corners[3] = {pa, pb, pc};
   PixelEdges& edges = kept.edges;
   for (int e = 0; e < 3; ++e) {
@@ -728,7 +797,6 @@ bool UvLookup::FacingPixels(int index, PixelTriangle& kept) const {
     edges.inverse[e] = 1.0 / edges.di[e];
   }
   kept.index = index;
-  return true;
 }
 
 // Row bands of the rectangle, each on its own: every kept triangle over the band's pixels within
@@ -782,8 +850,8 @@ void UvLookup::Rasterise(const ParallelFor& parallel) {
         if (!narrow) {
           for (int k = 0; k < 3; ++k) {
             const double cross = -(e.dj[k] * j + e.at[k]) * e.inverse[k];
-            if (e.di[k] > 0.0) first = Max(first, std::ceil(cross) - 1.0);
-            if (e.di[k] < 0.0) last = Min(last, std::floor(cross) + 1.0);
+            if (e.di[k] > 0.0) first = Max(first, CeilOf(cross) - 1.0);
+            if (e.di[k] < 0.0) last = Min(last, FloorOf(cross) + 1.0);
           }
           if (!(first <= last)) continue;  // then both lie within the bounds
         }

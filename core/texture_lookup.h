@@ -43,7 +43,7 @@ struct UvHit {
 // u moved by whole periods into [0, period); unchanged when period is 0.
 inline double WrapU(double u, double period) {
   if (!(period > 0.0)) return u;
-  const double w = u - period * std::floor(u / period);
+  const double w = u - period * FloorOf(u / period);
   return w < period ? w : 0.0;  // a tiny negative u rounds up to the period itself
 }
 
@@ -330,12 +330,18 @@ class UvLookup {
     CellRange bounds;
     PixelEdges edges;
   };
-  // Whether mesh triangle `index` is intact, faces the camera and its pixel bounds meet the
-  // rectangle; then what the rasterisation needs of it.
-  bool FacingPixels(int index, PixelTriangle& kept) const;
+  // Whether mesh triangle `index` is intact, faces the camera and its projection's pixel bounds
+  // hold a pixel centre of the rectangle: whether the rasterisation keeps it.
+  bool KeptForPixels(int index) const;
+  // A kept triangle's records and what the rasterisation needs of it.
+  void FillPixelTriangle(int index, PixelTriangle& kept, Triangle& tri, TriangleUv& uv) const;
   std::vector<Vec2<double>> projected_;  // per vertex: its pixel coordinates, or infinite
   std::vector<PixelTriangle> pixelTriangles_;
-  std::vector<std::vector<PixelTriangle>> pixelPieces_;  // (while building)
+  // (While building) per mesh triangle, whether it is kept; per piece of the mesh, the index of
+  // its first kept triangle, and its kept triangles' pixels.
+  std::vector<char> keptForPixels_;
+  std::vector<std::size_t> pieceStart_;
+  std::vector<std::array<int, 4>> pieceBounds_;
   std::vector<int> bandStart_, bandTriangles_;  // the kept triangles by row band, as Grid's cells
 
   // The walks of the pixels the rasterisation leaves: the twins they cross by (the mesh's, or

@@ -1,3 +1,4 @@
+fm_add_test(base_test SOURCES base_test.cpp LIBS fm_core)
 fm_add_test(quadric_test SOURCES quadric_test.cpp LIBS fm_core)
 fm_add_test(polynomial_test SOURCES polynomial_test.cpp LIBS fm_core)
 fm_add_test(free_form_test SOURCES free_form_test.cpp LIBS fm_core)
