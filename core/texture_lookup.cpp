@@ -608,27 +608,49 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
   std::fill(request_, request_ + 4, 0);  // until the build is done, no pixel is asked for
   pixelTriangles_.clear();
   keptTriangles_.clear();
-  Vec3<double> lo, hi;
-  const int usableCount = MarkUsable(lo, hi);
-  if (usableCount == 0 || rect_[0] == rect_[2] || rect_[1] == rect_[3]) {
+  if (rect_[0] == rect_[2] || rect_[1] == rect_[3]) {
     rect_[2] = rect_[0];  // no pixel: every AtPixel is outside
     return;
   }
-  const double spacing = SpacingOf(mesh, usable_, lo, hi, usableCount);
+  // The usable vertices (as MarkUsable marks them) and where they project, in pieces that may run
+  // at once; a triangle with a corner behind a perspective camera is left out (its projection has
+  // no finite hull).
+  const std::size_t vertexCount = mesh.positions.size();
+  usable_.resize(vertexCount);
+  projected_.resize(vertexCount);
+  const int vertexPieces = PieceCount(parallel, vertexCount);
+  pieceStart_.assign(std::size_t(vertexPieces), 0);
+  RunPieces(parallel, vertexPieces, vertexCount,
+            [&](int piece, std::size_t first, std::size_t last) {
+              std::size_t count = 0;
+              for (std::size_t v = first; v < last; ++v) {
+                const bool usable =
+                    Finite(mesh.positions[v]) && v < mesh.uvs.size() && v < mesh.charts.size();
+                usable_[v] = usable;
+                count += usable;
+                double i, j;
+                projected_[v] = usable && ProjectToPixel(camera, mesh.positions[v], i, j)
+                                    ? Vec2<double>(i, j)
+                                    : Vec2<double>(Infinity<double>());
+              }
+              pieceStart_[std::size_t(piece)] = count;
+            });
+  std::size_t usableCount = 0;
+  for (const std::size_t count : pieceStart_) usableCount += count;
+  if (usableCount == 0) {
+    rect_[2] = rect_[0];
+    return;
+  }
+  // The spacing the mesh gives, else one from its edges or its box (which only then is needed).
+  double spacing = mesh.spacing;
+  if (!(spacing > 0.0 && IsFinite(spacing))) {
+    Vec3<double> lo, hi;
+    MarkUsable(lo, hi);
+    spacing = SpacingOf(mesh, usable_, lo, hi, int(usableCount));
+  }
   reach_ = 1.5 * spacing;
   pixelNear_ = 0.1 * spacing;
 
-  // Where the usable vertices project; a triangle with a corner behind a perspective camera is
-  // left out (its projection has no finite hull).
-  projected_.assign(mesh.positions.size(), Vec2<double>(Infinity<double>()));
-  RunPieces(parallel, PieceCount(parallel, mesh.positions.size()), mesh.positions.size(),
-            [&](int, std::size_t first, std::size_t last) {
-              for (std::size_t v = first; v < last; ++v) {
-                double i, j;
-                if (usable_[v] && ProjectToPixel(camera, mesh.positions[v], i, j))
-                  projected_[v] = {i, j};
-              }
-            });
   // Intact triangles facing the camera whose projection's pixel bounds meet the rectangle, in
   // the mesh's order: which they are and how many each piece of the mesh has, then their
   // records, each piece writing its own run of them (pieces that may run at once).

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -269,7 +270,15 @@ FrameBuffers RenderFrame(const SceneData& sceneIn, const RenderSettings& setting
   if (settings.tileSize < 1) throw ValueError("tile size must be at least 1");
   if (settings.threads < 0) throw ValueError("thread count must not be negative");
   CheckTraceSettings(settings.trace);
-  const SceneData scene = SizedScene(sceneIn, settings);
+  // The scene at the frame's size: copied only where the settings or its camera make it differ
+  // (a copy of a textured scene copies its sample meshes, megabytes a frame).
+  const bool sized = (settings.width <= 0 || settings.height <= 0 ||
+                      (settings.width == sceneIn.width && settings.height == sceneIn.height)) &&
+                     sceneIn.camera.width == sceneIn.width &&
+                     sceneIn.camera.height == sceneIn.height;
+  std::optional<SceneData> copy;
+  if (!sized) copy = SizedScene(sceneIn, settings);
+  const SceneData& scene = copy ? *copy : sceneIn;
 
   FrameBuffers out;
   out.width = scene.width;
