@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -109,15 +110,20 @@ PixelRect TileRect(const Tiling& tiling, int tile) {
 // scene has any: a tile's are kept in `pending` as it renders and coloured when its geometry is
 // done, so that the tracing and the pass each run on their own, with their code and data in the
 // cache, rather than in turns at every pixel; those the pass leaves go to `left`, for its end.
+// While the pass's lookups are being built (on one of the workers, as the others trace), the
+// hits wait in `pending`.
 struct HitSink {
   const TexturePass* pass = nullptr;
   std::vector<TexturedHit>* pending = nullptr;
   std::vector<TexturedHit>* left = nullptr;
 
-  void ColourPending() const {
-    if (!pass) return;
-    for (const TexturedHit& hit : *pending)
-      if (!pass->Colour(hit)) left->push_back(hit);
+  // With `wait`, waits for the lookups first; else leaves the hits pending until they are built.
+  void ColourPending(bool wait = false) const {
+    if (!pass || pending->empty()) return;
+    if (!pass->Ready() && !wait) return;
+    if (pass->WaitReady())
+      for (const TexturedHit& hit : *pending)
+        if (!pass->Colour(hit)) left->push_back(hit);
     pending->clear();
   }
 };
@@ -191,8 +197,8 @@ std::uint64_t RenderPrunedTile(CellScene<T>& cells, const TraceSettings& trace, 
 
 template <class T>
 void RenderAll(const SceneData& scene, const RenderSettings& settings, const Tiling& tiling,
-               const RenderControl& control, const TexturePass* pass,
-               std::vector<TexturedHit>& left, FrameBuffers& out) {
+               const RenderControl& control, TexturePass* pass, std::vector<TexturedHit>& left,
+               FrameBuffers& out) {
   const FlatScene<T> flat(scene);
   const SceneView<T>& view = flat.View();
   std::atomic<int> next{0};
@@ -200,7 +206,11 @@ void RenderAll(const SceneData& scene, const RenderSettings& settings, const Til
   std::atomic<std::uint64_t> activeSum{0};  // Σ over tiles of kept perturbations × tile pixels
   std::atomic<bool> stopped{false};
   std::mutex progressMutex, leftMutex;
-  auto worker = [&] {
+  // The calling thread builds the texture pass's lookups first, while the others trace: on its
+  // own a build streams through the sample meshes and gains little from a second thread, which
+  // the tracing uses fully.
+  auto worker = [&](bool buildsPass) {
+    if (buildsPass && pass) pass->BuildLookups();
     CellScene<T> cells(flat);
     std::vector<TexturedHit> workerPending;
     std::vector<TexturedHit> workerLeft;  // in no particular order: each pixel is independent
@@ -215,7 +225,10 @@ void RenderAll(const SceneData& scene, const RenderSettings& settings, const Til
         return;
       }
       const int tile = next.fetch_add(1);
-      if (tile >= tiling.Count()) return keepLeft();
+      if (tile >= tiling.Count()) {
+        sink.ColourPending(/*wait=*/true);
+        return keepLeft();
+      }
       const PixelRect rect = TileRect(tiling, tile);
       if (settings.prune) {
         activeSum += RenderPrunedTile(cells, settings.trace, tiling.width, tiling.height, rect,
@@ -236,9 +249,17 @@ void RenderAll(const SceneData& scene, const RenderSettings& settings, const Til
   int threads = settings.threads > 0 ? settings.threads : int(std::thread::hardware_concurrency());
   threads = std::clamp(threads, 1, std::max(1, tiling.Count()));
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker, false);
+  // A failed build marks the pass's lookups failed, so that no worker waits for them.
+  std::exception_ptr failure;
+  try {
+    worker(true);
+  } catch (...) {
+    failure = std::current_exception();
+    stopped = true;
+  }
   for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
   if (stopped) throw Cancelled();
   if (control.stats) {
     const double pixels = double(tiling.width) * double(tiling.height);
@@ -292,7 +313,8 @@ FrameBuffers RenderFrame(const SceneData& sceneIn, const RenderSettings& setting
   // at the end those it could not colour then.
   std::unique_ptr<TexturePass> pass;
   if (!scene.textured.empty())
-    pass = std::make_unique<TexturePass>(scene, out, settings.threads, settings.uv);
+    pass = std::make_unique<TexturePass>(scene, out, settings.threads, settings.uv,
+                                         /*buildNow=*/false);
   std::vector<TexturedHit> left;
 
   const int tile = settings.tileSize;

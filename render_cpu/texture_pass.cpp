@@ -359,12 +359,20 @@ struct TexturePass::State {
   bool uv;
   std::vector<Target> targets;
   PixelRays rays;
-  // The pass's threads, for its builds and its hits (mutable: lending them changes nothing the
-  // pass computes).
-  mutable ThreadTeam team;
+  // The pass's threads, for its builds and its hits, started when a step first needs them
+  // (mutable: lending them changes nothing the pass computes).
+  int threads;
+  mutable std::unique_ptr<ThreadTeam> team;
+  // Whether the lookups are built (or their build failed: then nothing is coloured).
+  std::atomic<bool> ready{false}, failed{false};
 
-  State(const SceneData& s, FrameBuffers& f, bool u, int threads)
-      : scene(s), frame(f), uv(u), team(ThreadCount(threads)) {}
+  State(const SceneData& s, FrameBuffers& f, bool u, int t)
+      : scene(s), frame(f), uv(u), threads(ThreadCount(t)) {}
+
+  ThreadTeam& Team() const {
+    if (!team) team = std::make_unique<ThreadTeam>(threads);
+    return *team;
+  }
 
   // The target of a hit's object by the pass's table (TexturePass::targetOf_), or null.
   const Target* TargetOf(const std::vector<int>& targetOf, const TexturedHit& h) const {
@@ -406,11 +414,12 @@ struct TexturePass::State {
 
   // The pass's threads, lent to a lookup's build.
   ParallelFor Parallel() const {
-    return [this](int pieces, const std::function<void(int)>& work) { team.Run(pieces, work); };
+    return [this](int pieces, const std::function<void(int)>& work) { Team().Run(pieces, work); };
   }
 };
 
-TexturePass::TexturePass(const SceneData& scene, FrameBuffers& frame, int threads, bool uv) {
+TexturePass::TexturePass(const SceneData& scene, FrameBuffers& frame, int threads, bool uv,
+                         bool buildNow) {
   if (scene.textured.empty()) return;
   if (threads < 0) throw ValueError("thread count must not be negative");
   if (frame.width != scene.width || frame.height != scene.height ||
@@ -454,14 +463,40 @@ TexturePass::TexturePass(const SceneData& scene, FrameBuffers& frame, int thread
   }
   if (uv) frame.uv.assign(2 * pixels, 0.0f);
 
-  // A lookup for each textured object over the frame's pixels (it keeps those its triangles
-  // cover), one object after another, each built on all the threads.
-  const ParallelFor parallel = state->Parallel();
-  for (Target& target : targets)
-    target.Build(scene.camera, 0, 0, frame.width, frame.height, parallel);
   state->rays = PixelRays(scene.camera, 0, 0, frame.width, frame.height);
   state_ = std::move(state);
   targetOf_ = std::move(targetOf);
+  // A lookup for each textured object over the frame's pixels (it keeps those its triangles
+  // cover), one object after another, each built on all the threads.
+  if (buildNow) Build(/*onThreads=*/true);
+}
+
+void TexturePass::Build(bool onThreads) {
+  State& s = *state_;
+  const ParallelFor parallel = onThreads ? s.Parallel() : ParallelFor();
+  try {
+    for (Target& target : s.targets)
+      target.Build(s.scene.camera, 0, 0, s.frame.width, s.frame.height, parallel);
+  } catch (...) {
+    s.failed.store(true);
+    s.ready.store(true);
+    s.ready.notify_all();
+    throw;
+  }
+  s.ready.store(true);
+  s.ready.notify_all();
+}
+
+void TexturePass::BuildLookups() {
+  if (state_ && !state_->ready.load()) Build(/*onThreads=*/false);
+}
+
+bool TexturePass::Ready() const { return !state_ || state_->ready.load(); }
+
+bool TexturePass::WaitReady() const {
+  if (!state_) return true;
+  state_->ready.wait(false);
+  return !state_->failed.load();
 }
 
 TexturePass::~TexturePass() = default;
@@ -484,7 +519,8 @@ void TexturePass::ColourAll(const std::vector<TexturedHit>& hits) {
   const int chunks = int((hits.size() + kHitsPerChunk - 1) / kHitsPerChunk);
   std::mutex mutex;
   std::vector<TexturedHit> left;
-  state_->team.Run(chunks, [&](int chunk) {
+  BuildLookups();  // when the constructor left them
+  state_->Team().Run(chunks, [&](int chunk) {
     const std::size_t end = std::min(hits.size(), std::size_t(chunk + 1) * kHitsPerChunk);
     for (std::size_t h = std::size_t(chunk) * kHitsPerChunk; h < end; ++h)
       if (!Colour(hits[h])) {
@@ -496,7 +532,7 @@ void TexturePass::ColourAll(const std::vector<TexturedHit>& hits) {
 }
 
 void TexturePass::Finish(const std::vector<TexturedHit>& left) {
-  if (!state_ || left.empty()) return;
+  if (!state_ || left.empty() || !WaitReady()) return;
   State& s = *state_;
   // Their points per target: a lookup built for just those (the same whatever order they came
   // in), which costs far less than one for the mesh when they are few, as they nearly always are
@@ -512,7 +548,7 @@ void TexturePass::Finish(const std::vector<TexturedHit>& left) {
   for (std::size_t k = 0; k < s.targets.size(); ++k)
     if (!points[k].empty()) s.targets[k].BuildNearest(points[k], parallel);
   constexpr std::size_t kLeftPerPiece = 64;
-  s.team.Run(int((left.size() + kLeftPerPiece - 1) / kLeftPerPiece), [&](int piece) {
+  s.Team().Run(int((left.size() + kLeftPerPiece - 1) / kLeftPerPiece), [&](int piece) {
     for (std::size_t q = std::size_t(piece) * kLeftPerPiece,
                      e = std::min(left.size(), q + kLeftPerPiece);
          q < e; ++q) {

@@ -68,10 +68,13 @@ void TextureHits(const SceneData& scene, const std::vector<TexturedHit>& hits,
 class TexturePass {
  public:
   // Checks the scene and `frame` (its rgba) as ApplyTextures does and throws as it does, reads
-  // the images, builds the textured objects' lookups for the frame's pixels, and fills `frame`'s
-  // uv buffer with 0 when `uv`. Nothing to do when the scene has no textured object. `scene` and
-  // `frame` must outlive the pass.
-  TexturePass(const SceneData& scene, FrameBuffers& frame, int threads, bool uv);
+  // the images, builds the textured objects' lookups for the frame's pixels on `threads`
+  // threads, and fills `frame`'s uv buffer with 0 when `uv`. Nothing to do when the scene has no
+  // textured object. `scene` and `frame` must outlive the pass. Without `buildNow` the lookups
+  // are left to BuildLookups, which RenderFrame runs on one of its threads while the others
+  // trace; the lookups are the same either way.
+  TexturePass(const SceneData& scene, FrameBuffers& frame, int threads, bool uv,
+              bool buildNow = true);
   ~TexturePass();
   TexturePass(const TexturePass&) = delete;
   TexturePass& operator=(const TexturePass&) = delete;
@@ -82,16 +85,29 @@ class TexturePass {
     return object >= 0 && std::size_t(object) < targetOf_.size() &&
            targetOf_[std::size_t(object)] >= 0;
   }
-  // Colours the pixel of a hit within the frame (from any thread, each pixel at most once);
-  // false where its coordinates need the lookup by nearest triangle, which Finish builds.
+  // Builds the lookups the constructor left, on the calling thread; nothing when they are
+  // built. Ready afterwards, also when it throws (then WaitReady is false).
+  void BuildLookups();
+  // Whether the lookups are built (or their build failed), without waiting.
+  bool Ready() const;
+  // Waits until they are; false when their build failed, and then nothing is to be coloured.
+  bool WaitReady() const;
+  // Colours the pixel of a hit within the frame (from any thread, each pixel at most once) once
+  // the lookups are built; false where its coordinates need the lookup by nearest triangle,
+  // which Finish builds.
   bool Colour(const TexturedHit& hit) const;
-  // Colours the hits Colour returned false for, in any order.
+  // Colours the hits Colour returned false for, in any order (none when the lookups' build
+  // failed).
   void Finish(const std::vector<TexturedHit>& left);
-  // Colour for every hit, on the pass's threads, then Finish for those it leaves.
+  // Colour for every hit, on the pass's threads, then Finish for those it leaves (BuildLookups
+  // first, when the constructor left them).
   void ColourAll(const std::vector<TexturedHit>& hits);
 
  private:
   struct State;
+  // Builds the lookups on the pass's threads, or on the calling one alone, then marks them ready
+  // (failed, when it throws).
+  void Build(bool onThreads);
   std::unique_ptr<State> state_;
   // Per scene object, once the pass is built: its entry in SceneData::textured, or −1.
   std::vector<int> targetOf_;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -372,6 +373,45 @@ TEST(TexturePass, RenderFrameTexturesAsThePassOnTheGeometryBuffers) {
         EXPECT_EQ(beauty.rgba, expected.rgba) << threads << " threads, tile " << tile;
         EXPECT_FALSE(beauty.HasUv());
       }
+    }
+  });
+}
+
+// The hits of a frame's textured pixels, as ApplyTextures gathers them from its buffers.
+std::vector<TexturedHit> HitsOf(const SceneData& scene, const FrameBuffers& geometry) {
+  const std::vector<char> textured = TexturedObjects(scene);
+  std::vector<TexturedHit> hits;
+  for (std::size_t idx = 0; idx < geometry.object.size(); ++idx) {
+    const int object = geometry.object[idx];
+    if (object < 0 || object >= int(textured.size()) || !textured[std::size_t(object)]) continue;
+    const float* n = &geometry.normal[idx * 3];
+    hits.push_back({std::uint32_t(idx), object, geometry.depth[idx], {n[0], n[1], n[2]}});
+  }
+  return hits;
+}
+
+// A pass whose constructor leaves the lookups (as RenderFrame's does, to build them on one of
+// its threads) is not ready until BuildLookups, and then colours as one built at once.
+TEST(TexturePass, LookupsLeftToBuildLookupsColourAsThoseBuiltAtOnce) {
+  ForCheckerAndImage([](const SceneData& scene) {
+    const FrameBuffers geometry = Geometry(scene);
+    FrameBuffers expected = geometry;
+    ApplyTextures(scene, expected, 2);
+    const std::vector<TexturedHit> hits = HitsOf(scene, geometry);
+    ASSERT_GT(hits.size(), 300u);
+    for (const bool explicitly : {true, false}) {
+      FrameBuffers frame = geometry;
+      TexturePass pass(scene, frame, 2, /*uv=*/true, /*buildNow=*/false);
+      EXPECT_FALSE(pass.Ready());
+      if (explicitly) {
+        pass.BuildLookups();
+        EXPECT_TRUE(pass.Ready());
+        EXPECT_TRUE(pass.WaitReady());
+      }
+      pass.ColourAll(hits);  // builds them itself when they are not built
+      EXPECT_TRUE(pass.Ready());
+      EXPECT_EQ(frame.rgba, expected.rgba) << (explicitly ? "BuildLookups" : "ColourAll");
+      EXPECT_EQ(frame.uv, expected.uv) << (explicitly ? "BuildLookups" : "ColourAll");
     }
   });
 }
