@@ -816,7 +816,6 @@ void UvLookup::FillPixelTriangle(int index, PixelTriangle& kept, Triangle& tri,
     edges.di[e] = -sign * (to.y - from.y);
     edges.dj[e] = sign * (to.x - from.x);
     edges.at[e] = -(edges.di[e] * from.x + edges.dj[e] * from.y);
-    edges.inverse[e] = 1.0 / edges.di[e];
   }
   kept.index = index;
 }
@@ -864,6 +863,10 @@ void UvLookup::Rasterise(const ParallelFor& parallel) {
       const double alongForward = glm::dot(camera_.forward, tri.normal);
       const double toPlane = glm::dot(tri.a - camera_.position, tri.normal);
       const bool narrow = r.hi[0] - r.lo[0] < kNarrowColumns;
+      // For a wide one, the edges' reciprocal slopes, which give each row's span.
+      double inverse[3] = {0.0, 0.0, 0.0};
+      if (!narrow)
+        for (int k = 0; k < 3; ++k) inverse[k] = 1.0 / e.di[k];
       for (int j = j0; j <= j1; ++j) {
         const double rowTerm = rays_.DownScale(j) * alongUp;
         // The row's span within a pixel of where the edges cross it, or its bounds for a narrow
@@ -871,7 +874,7 @@ void UvLookup::Rasterise(const ParallelFor& parallel) {
         double first = r.lo[0], last = r.hi[0];
         if (!narrow) {
           for (int k = 0; k < 3; ++k) {
-            const double cross = -(e.dj[k] * j + e.at[k]) * e.inverse[k];
+            const double cross = -(e.dj[k] * j + e.at[k]) * inverse[k];
             if (e.di[k] > 0.0) first = Max(first, CeilOf(cross) - 1.0);
             if (e.di[k] < 0.0) last = Min(last, FloorOf(cross) + 1.0);
           }
@@ -899,6 +902,14 @@ void UvLookup::Rasterise(const ParallelFor& parallel) {
 }
 
 bool UvLookup::AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit) const {
+  if (i < request_[0] || i >= request_[2] || j < request_[1] || j >= request_[3]) return false;
+  Vec3<double> origin, direction;
+  rays_.Unnormalised(i, j, origin, direction);
+  return AtPixel(i, j, origin, direction, p, n, hit);
+}
+
+bool UvLookup::AtPixel(int i, int j, const Vec3<double>& origin, const Vec3<double>& direction,
+                       Vec3<double> p, Vec3<double> n, UvHit& hit) const {
   const int width = rect_[2] - rect_[0];
   auto at = [&](int x, int y) {
     return std::size_t(y - rect_[1]) * std::size_t(width) + std::size_t(x - rect_[0]);
@@ -912,8 +923,6 @@ bool UvLookup::AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit)
   const int own = within ? pixelTriangle_[at(i, j)] : -1;
   if (own >= 0 && facing(own)) {
     const Triangle& tri = triangles_[std::size_t(own)];
-    Vec3<double> origin, direction;
-    rays_.Unnormalised(i, j, origin, direction);
     const Vec3<double> q = origin + pixelDepth_[at(i, j)] * direction;
     const Vec3<double> ap = q - tri.a, d = q - p;
     if (glm::dot(d, d) < pixelNear_ * pixelNear_) {
@@ -950,8 +959,6 @@ bool UvLookup::AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit)
   // Else a walk across the mesh from the pixel's triangle (or the first about it) toward p.
   const int from = own >= 0 ? own : seenCount > 0 ? seen[0] : -1;
   if (from < 0) return false;
-  Vec3<double> origin, direction;
-  rays_.Unnormalised(i, j, origin, direction);
   return BelowHit(keptTriangles_[std::size_t(from)], origin, direction, p, n, hit);
 }
 

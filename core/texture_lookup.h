@@ -109,6 +109,10 @@ class UvLookup {
   // edge (when it has none that fit, they are paired here). The answer depends on the pixel, the
   // point and the normal alone, never on which pixels were asked before.
   bool AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit) const;
+  // The same, given the pixel's ray as PixelRays::Unnormalised gives it for the camera of the
+  // build (which the other works out itself).
+  bool AtPixel(int i, int j, const Vec3<double>& origin, const Vec3<double>& direction,
+               Vec3<double> p, Vec3<double> n, UvHit& hit) const;
 
  private:
   // What the exact bound reads of a triangle; what only the answer reads is in TriangleUv.
@@ -320,10 +324,10 @@ class UvLookup {
   std::vector<int> pixelTriangle_;
   std::vector<double> pixelDepth_;
   // Per kept triangle, its edge functions di·i + dj·j + at at pixel centres (ProjectToPixel's
-  // coordinates), all three ≥ 0 inside (inverse: 1 / di), and its pixels' bounds (inclusive,
-  // lo/hi [0] columns, [1] rows).
+  // coordinates), all three ≥ 0 inside, and its pixels' bounds (inclusive, lo/hi [0] columns,
+  // [1] rows).
   struct PixelEdges {
-    double di[3], dj[3], at[3], inverse[3];
+    double di[3], dj[3], at[3];
   };
   struct PixelTriangle {
     int index;  // in the mesh

@@ -508,7 +508,7 @@ bool TexturePass::Colour(const TexturedHit& h) const {
   HitPoint at;
   if (!target || !HitAt(s.rays, s.frame.width, h, at)) return true;
   UvHit hit;
-  if (!target->pixels->AtPixel(at.i, at.j, at.p, at.n, hit)) return false;
+  if (!target->pixels->AtPixel(at.i, at.j, at.origin, at.direction, at.p, at.n, hit)) return false;
   s.Shade(h, *target, at, hit);
   return true;
 }
