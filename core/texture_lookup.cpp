@@ -827,21 +827,25 @@ void UvLookup::FillPixelTriangle(int index, PixelTriangle& kept, Triangle& tri,
 void UvLookup::Rasterise(const ParallelFor& parallel) {
   const int x0 = rect_[0], y0 = rect_[1], width = rect_[2] - rect_[0];
   const std::size_t rows = std::size_t(rect_[3] - y0);
-  // The triangles of each band, in index order (a band reads only its own).
+  // The triangles of each band, in index order (a band reads only its own); one band, on one
+  // thread, reads them all.
   const int bands = PieceCount(parallel, rows);
-  std::vector<int> bandOfRow(rows);
-  for (int b = 0; b < bands; ++b)
-    for (std::size_t y = rows * std::size_t(b) / std::size_t(bands);
-         y < rows * std::size_t(b + 1) / std::size_t(bands); ++y)
-      bandOfRow[y] = b;
-  FillCells(std::size_t(bands), bandStart_, bandTriangles_, [&](const auto& place) {
-    for (int t = 0; t < int(triangles_.size()); ++t) {
-      const CellRange& r = pixelTriangles_[std::size_t(t)].bounds;
-      for (int b = bandOfRow[std::size_t(r.lo[1] - y0)]; b <= bandOfRow[std::size_t(r.hi[1] - y0)];
-           ++b)
-        place(std::size_t(b), t);
-    }
-  });
+  const int count = int(triangles_.size());
+  if (bands > 1) {
+    std::vector<int> bandOfRow(rows);
+    for (int b = 0; b < bands; ++b)
+      for (std::size_t y = rows * std::size_t(b) / std::size_t(bands);
+           y < rows * std::size_t(b + 1) / std::size_t(bands); ++y)
+        bandOfRow[y] = b;
+    FillCells(std::size_t(bands), bandStart_, bandTriangles_, [&](const auto& place) {
+      for (int t = 0; t < count; ++t) {
+        const CellRange& r = pixelTriangles_[std::size_t(t)].bounds;
+        for (int b = bandOfRow[std::size_t(r.lo[1] - y0)];
+             b <= bandOfRow[std::size_t(r.hi[1] - y0)]; ++b)
+          place(std::size_t(b), t);
+      }
+    });
+  }
   RunPieces(parallel, bands, rows, [&](int band, std::size_t first, std::size_t last) {
     const std::size_t from = first * std::size_t(width), to = last * std::size_t(width);
     std::fill(pixelTriangle_.begin() + std::ptrdiff_t(from),
@@ -849,9 +853,9 @@ void UvLookup::Rasterise(const ParallelFor& parallel) {
     std::fill(pixelDepth_.begin() + std::ptrdiff_t(from), pixelDepth_.begin() + std::ptrdiff_t(to),
               Infinity<double>());
     const int top = y0 + int(first), bottom = y0 + int(last) - 1;
-    for (int item = bandStart_[std::size_t(band)]; item < bandStart_[std::size_t(band) + 1];
-         ++item) {
-      const int t = bandTriangles_[std::size_t(item)];
+    const int items = bands > 1 ? bandStart_[std::size_t(band) + 1] : count;
+    for (int item = bands > 1 ? bandStart_[std::size_t(band)] : 0; item < items; ++item) {
+      const int t = bands > 1 ? bandTriangles_[std::size_t(item)] : item;
       const CellRange& r = pixelTriangles_[std::size_t(t)].bounds;
       const int j0 = std::max(r.lo[1], top), j1 = std::min(r.hi[1], bottom);
       const Triangle& tri = triangles_[std::size_t(t)];

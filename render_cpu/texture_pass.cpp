@@ -236,11 +236,14 @@ struct HitPoint {
   Vec3<double> p, n;
 };
 
-// False where the hit's depth or normal is unusable (not Colourable).
-bool HitAt(const PixelRays& rays, int width, const TexturedHit& hit, HitPoint& at) {
+// False where the hit's depth or normal is unusable (not Colourable). `perWidth` is 1 / width.
+bool HitAt(const PixelRays& rays, int width, double perWidth, const TexturedHit& hit,
+           HitPoint& at) {
   if (!Colourable(hit)) return false;
   at.n = glm::normalize(Vec3<double>(hit.normal[0], hit.normal[1], hit.normal[2]));
-  at.j = int(hit.pixel / std::uint32_t(width));
+  // The row by a product rather than an integer division: (pixel + ½) / width lies at least
+  // ½ / width from a whole number, far beyond the product's rounding.
+  at.j = int((double(hit.pixel) + 0.5) * perWidth);
   at.i = int(hit.pixel - std::uint32_t(at.j) * std::uint32_t(width));
   rays.Unnormalised(at.i, at.j, at.origin, at.direction);
   at.unit = rays.Normalised(at.origin, at.direction).direction;
@@ -359,6 +362,7 @@ struct TexturePass::State {
   bool uv;
   std::vector<Target> targets;
   PixelRays rays;
+  double perWidth;  // 1 / the frame's width
   // The pass's threads, for its builds and its hits, started when a step first needs them
   // (mutable: lending them changes nothing the pass computes).
   int threads;
@@ -367,7 +371,11 @@ struct TexturePass::State {
   std::atomic<bool> ready{false}, failed{false};
 
   State(const SceneData& s, FrameBuffers& f, bool u, int t)
-      : scene(s), frame(f), uv(u), threads(ThreadCount(t)) {}
+      : scene(s),
+        frame(f),
+        uv(u),
+        perWidth(f.width > 0 ? 1.0 / double(f.width) : 0.0),
+        threads(ThreadCount(t)) {}
 
   ThreadTeam& Team() const {
     if (!team) team = std::make_unique<ThreadTeam>(threads);
@@ -506,7 +514,7 @@ bool TexturePass::Colour(const TexturedHit& h) const {
   const State& s = *state_;
   const Target* target = s.TargetOf(targetOf_, h);
   HitPoint at;
-  if (!target || !HitAt(s.rays, s.frame.width, h, at)) return true;
+  if (!target || !HitAt(s.rays, s.frame.width, s.perWidth, h, at)) return true;
   UvHit hit;
   if (!target->pixels->AtPixel(at.i, at.j, at.origin, at.direction, at.p, at.n, hit)) return false;
   s.Shade(h, *target, at, hit);
@@ -541,7 +549,7 @@ void TexturePass::Finish(const std::vector<TexturedHit>& left) {
   for (const TexturedHit& h : left) {
     const Target* target = s.TargetOf(targetOf_, h);
     HitPoint at;
-    if (!target || !HitAt(s.rays, s.frame.width, h, at)) continue;
+    if (!target || !HitAt(s.rays, s.frame.width, s.perWidth, h, at)) continue;
     points[std::size_t(target - s.targets.data())].push_back(at.p);
   }
   const ParallelFor parallel = s.Parallel();
@@ -555,7 +563,7 @@ void TexturePass::Finish(const std::vector<TexturedHit>& left) {
       const TexturedHit& h = left[q];
       const Target* target = s.TargetOf(targetOf_, h);
       HitPoint at;
-      if (!target || !HitAt(s.rays, s.frame.width, h, at)) continue;
+      if (!target || !HitAt(s.rays, s.frame.width, s.perWidth, h, at)) continue;
       s.Shade(h, *target, at, target->nearest ? target->nearest->At(at.p, at.n) : UvHit{});
     }
   });
