@@ -405,7 +405,12 @@ bool UvLookup::Intact(int index, Vec3<double>& cross) const {
   const auto& t = mesh.triangles[std::size_t(index)];
   bool valid = true;
   for (int k = 0; k < 3; ++k) valid = valid && t[k] >= 0 && t[k] < n && usable_[t[k]];
-  if (!valid || mesh.charts[t[1]] != mesh.charts[t[0]] || mesh.charts[t[2]] != mesh.charts[t[0]])
+  return valid && OneChartNotFlat(t, cross);
+}
+
+bool UvLookup::OneChartNotFlat(const std::array<int, 3>& t, Vec3<double>& cross) const {
+  const TextureMesh& mesh = *mesh_;
+  if (mesh.charts[t[1]] != mesh.charts[t[0]] || mesh.charts[t[2]] != mesh.charts[t[0]])
     return false;
   const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
   cross = glm::cross(b - a, c - a);
@@ -783,17 +788,11 @@ bool UvLookup::KeptForPixels(int index) const {
   if (!(column <= Max(pa.x, Max(pb.x, pc.x)) && column <= double(rect_[2] - 1))) return false;
   const double row = Max(CeilOf(Min(pa.y, Min(pb.y, pc.y))), double(rect_[1]));
   if (!(row <= Max(pa.y, Max(pb.y, pc.y)) && row <= double(rect_[3] - 1))) return false;
-  // Intact (its corners, usable since they project, of one chart, and not degenerate) and facing
-  // the camera.
-  const std::vector<int>& charts = mesh.charts;
-  if (charts[std::size_t(t[1])] != charts[std::size_t(t[0])] ||
-      charts[std::size_t(t[2])] != charts[std::size_t(t[0])])
-    return false;
-  const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
-  const Vec3<double> cross = glm::cross(b - a, c - a);
-  const double n2 = glm::dot(cross, cross);
-  if (!(n2 > 0.0 && IsFinite(n2))) return false;
-  const Vec3<double> toward = camera_.orthographic ? -camera_.forward : camera_.position - a;
+  // Intact (its corners are usable, since they project) and facing the camera.
+  Vec3<double> cross;
+  if (!OneChartNotFlat(t, cross)) return false;
+  const Vec3<double> toward =
+      camera_.orthographic ? -camera_.forward : camera_.position - mesh.positions[t[0]];
   return glm::dot(cross, toward) > 0.0;
 }
 

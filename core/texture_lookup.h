@@ -215,6 +215,8 @@ class UvLookup {
   // Whether mesh triangle `index` is intact (usable corners of one chart, not degenerate), and
   // then (b − a) × (c − a).
   bool Intact(int index, Vec3<double>& cross) const;
+  // Intact's test of a triangle whose corners are known to be usable.
+  bool OneChartNotFlat(const std::array<int, 3>& t, Vec3<double>& cross) const;
   // The records of the triangles in keptTriangles_ (Triangle and TriangleUv; when `withPlanes`,
   // the heights, TrianglePlanes and the slack), in pieces that may run at once.
   void FillRecords(const ParallelFor& parallel, bool withPlanes);
