@@ -664,13 +664,7 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
   keptForPixels_.resize(triangleCount);
   pieceStart_.assign(std::size_t(pieces) + 1, 0);
   RunPieces(parallel, pieces, triangleCount, [&](int piece, std::size_t first, std::size_t last) {
-    std::size_t count = 0;
-    for (std::size_t index = first; index < last; ++index) {
-      const bool keep = KeptForPixels(int(index));
-      keptForPixels_[index] = keep;
-      count += keep;
-    }
-    pieceStart_[std::size_t(piece) + 1] = count;
+    pieceStart_[std::size_t(piece) + 1] = KeepForPixels(first, last);
   });
   for (int piece = 0; piece < pieces; ++piece)
     pieceStart_[std::size_t(piece) + 1] += pieceStart_[std::size_t(piece)];
@@ -764,36 +758,50 @@ double ProjectedArea(const Vec2<double>& pa, const Vec2<double>& pb, const Vec2<
 
 }  // namespace
 
-bool UvLookup::KeptForPixels(int index) const {
+std::size_t UvLookup::KeepForPixels(std::size_t first, std::size_t last) {
+  // What every triangle's test reads, in locals: the flags' stores (chars, which may alias
+  // anything) would otherwise make each test load them again.
   const TextureMesh& mesh = *mesh_;
-  const auto& t = mesh.triangles[std::size_t(index)];
+  const std::array<int, 3>* triangles = mesh.triangles.data();
+  const Vec2<double>* projected = projected_.data();
   const int n = int(mesh.positions.size());
-  for (int k = 0; k < 3; ++k)
-    if (t[k] < 0 || t[k] >= n) return false;
-  // On the projection first, which costs less than the tests in space. Its area is
-  // dot((b − a) × (c − a), eye − a) times a negative factor (a positive one over the three
-  // depths, for a perspective camera): one positive by far more than the projection's rounding
-  // is a face turned away, which the test in space below would find.
-  const Vec2<double> pa = projected_[t[0]], pb = projected_[t[1]], pc = projected_[t[2]];
-  if (!(IsFinite(pa.x) && IsFinite(pb.x) && IsFinite(pc.x))) return false;
-  const double area = ProjectedArea(pa, pb, pc);
-  if (!(area != 0.0) || !IsFinite(area)) return false;
-  const double extent = std::fabs(pb.x - pa.x) + std::fabs(pb.y - pa.y) + std::fabs(pc.x - pa.x) +
-                        std::fabs(pc.y - pa.y);
-  if (area > 1e-6 * extent * extent) return false;
-  // A pixel centre of the rectangle within its bounds: ⌈least⌉, or the rectangle's first, no more
-  // than the greatest and within the rectangle, across and down (CentresWithin, less the floors
-  // it needs only for the range).
-  const double column = Max(CeilOf(Min(pa.x, Min(pb.x, pc.x))), double(rect_[0]));
-  if (!(column <= Max(pa.x, Max(pb.x, pc.x)) && column <= double(rect_[2] - 1))) return false;
-  const double row = Max(CeilOf(Min(pa.y, Min(pb.y, pc.y))), double(rect_[1]));
-  if (!(row <= Max(pa.y, Max(pb.y, pc.y)) && row <= double(rect_[3] - 1))) return false;
-  // Intact (its corners are usable, since they project) and facing the camera.
-  Vec3<double> cross;
-  if (!OneChartNotFlat(t, cross)) return false;
-  const Vec3<double> toward =
-      camera_.orthographic ? -camera_.forward : camera_.position - mesh.positions[t[0]];
-  return glm::dot(cross, toward) > 0.0;
+  const double column0 = double(rect_[0]), columnLast = double(rect_[2] - 1);
+  const double row0 = double(rect_[1]), rowLast = double(rect_[3] - 1);
+  const bool orthographic = camera_.orthographic;
+  const Vec3<double> eye = camera_.position, back = -camera_.forward;
+  char* kept = keptForPixels_.data();
+  std::size_t count = 0;
+  for (std::size_t index = first; index < last; ++index) {
+    kept[index] = 0;
+    const std::array<int, 3>& t = triangles[index];
+    if (t[0] < 0 || t[0] >= n || t[1] < 0 || t[1] >= n || t[2] < 0 || t[2] >= n) continue;
+    // On the projection first, which costs less than the tests in space. Its area is
+    // dot((b − a) × (c − a), eye − a) times a negative factor (a positive one over the three
+    // depths, for a perspective camera): one positive by far more than the projection's
+    // rounding is a face turned away, which the test in space below would find.
+    const Vec2<double> pa = projected[t[0]], pb = projected[t[1]], pc = projected[t[2]];
+    if (!(IsFinite(pa.x) && IsFinite(pb.x) && IsFinite(pc.x))) continue;
+    const double area = ProjectedArea(pa, pb, pc);
+    if (!(area != 0.0) || !IsFinite(area)) continue;
+    const double extent = std::fabs(pb.x - pa.x) + std::fabs(pb.y - pa.y) + std::fabs(pc.x - pa.x) +
+                          std::fabs(pc.y - pa.y);
+    if (area > 1e-6 * extent * extent) continue;
+    // A pixel centre of the rectangle within its bounds: ⌈least⌉, or the rectangle's first, no
+    // more than the greatest and within the rectangle, across and down (CentresWithin, less the
+    // floors it needs only for the range).
+    const double column = Max(CeilOf(Min(pa.x, Min(pb.x, pc.x))), column0);
+    if (!(column <= Max(pa.x, Max(pb.x, pc.x)) && column <= columnLast)) continue;
+    const double row = Max(CeilOf(Min(pa.y, Min(pb.y, pc.y))), row0);
+    if (!(row <= Max(pa.y, Max(pb.y, pc.y)) && row <= rowLast)) continue;
+    // Intact (its corners are usable, since they project) and facing the camera.
+    Vec3<double> cross;
+    if (!OneChartNotFlat(t, cross)) continue;
+    const Vec3<double> toward = orthographic ? back : eye - mesh.positions[std::size_t(t[0])];
+    if (!(glm::dot(cross, toward) > 0.0)) continue;
+    kept[index] = 1;
+    ++count;
+  }
+  return count;
 }
 
 void UvLookup::FillPixelTriangle(int index, PixelTriangle& kept, Triangle& tri,

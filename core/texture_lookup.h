@@ -336,9 +336,10 @@ class UvLookup {
     CellRange bounds;
     PixelEdges edges;
   };
-  // Whether mesh triangle `index` is intact, faces the camera and its projection's pixel bounds
-  // hold a pixel centre of the rectangle: whether the rasterisation keeps it.
-  bool KeptForPixels(int index) const;
+  // Marks in keptForPixels_ the mesh triangles of [first, last) that the rasterisation keeps:
+  // intact, facing the camera, and with a pixel centre of the rectangle within their
+  // projection's bounds. Their number.
+  std::size_t KeepForPixels(std::size_t first, std::size_t last);
   // A kept triangle's records and what the rasterisation needs of it.
   void FillPixelTriangle(int index, PixelTriangle& kept, Triangle& tri, TriangleUv& uv) const;
   std::vector<Vec2<double>> projected_;  // per vertex: its pixel coordinates, or infinite
