@@ -372,7 +372,7 @@ void UvLookup::BuildNear(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<dou
     ranges_.push_back(r);
     keptTriangles_.push_back(index);
   }
-  FillRecords(parallel, /*withPlanes=*/true);
+  FillRecords(parallel);
   for (Vec3<double>& m : vertexNormals_) {
     const double length = glm::length(m);
     m = length > 0.0 && IsFinite(length) ? m / length : Vec3<double>(0.0);
@@ -439,11 +439,11 @@ void UvLookup::FillRecord(int index, Vec3<double> cross, Triangle& tri, Triangle
   uv.dc = {Unwrap(uc.x, uv.ua.x, uv.period) - uv.ua.x, uc.y - uv.ua.y};
 }
 
-void UvLookup::FillRecords(const ParallelFor& parallel, bool withPlanes) {
+void UvLookup::FillRecords(const ParallelFor& parallel) {
   const TextureMesh& mesh = *mesh_;
   const std::size_t kept = keptTriangles_.size();
   triangles_.resize(kept);
-  planes_.resize(withPlanes ? kept : 0);
+  planes_.resize(kept);
   triangleUvs_.resize(kept);
   const int pieces = PieceCount(parallel, kept);
   // Per piece, the most of planeReach_ and of the heights' ratio, the most 1 − l_y − l_z can
@@ -457,7 +457,6 @@ void UvLookup::FillRecords(const ParallelFor& parallel, bool withPlanes) {
       const Vec3<double> a = mesh.positions[t[0]];
       FillRecord(keptTriangles_[i], glm::cross(mesh.positions[t[1]] - a, mesh.positions[t[2]] - a),
                  tri, triangleUvs_[i]);
-      if (!withPlanes) continue;  // AtPixel reads neither the heights nor the planes
       tri.heights[0] = 1.0 / glm::length(tri.g1 + tri.g2);
       tri.heights[1] = 1.0 / glm::length(tri.g1);
       tri.heights[2] = 1.0 / glm::length(tri.g2);
@@ -735,17 +734,25 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
 
 namespace {
 
+// Along one axis, the first pixel centre of [first, last] at or beyond `least` (⌈least⌉, or
+// `first`): false where it lies beyond `greatest` or `last`.
+inline bool FirstCentre(double least, double greatest, double first, double last, double& at) {
+  at = Max(CeilOf(least), first);
+  return at <= greatest && at <= last;
+}
+
 // The pixel centres of the rectangle [rect[0], rect[2]) × [rect[1], rect[3]) within the bounds of
 // the projected corners (inclusive, lo/hi [0] columns, [1] rows): false where there is none.
 inline bool CentresWithin(const Vec2<double>& pa, const Vec2<double>& pb, const Vec2<double>& pc,
                           const int* rect, int lo[2], int hi[2]) {
-  const double low[2] = {CeilOf(Min(pa.x, Min(pb.x, pc.x))), CeilOf(Min(pa.y, Min(pb.y, pc.y)))};
-  const double high[2] = {FloorOf(Max(pa.x, Max(pb.x, pc.x))), FloorOf(Max(pa.y, Max(pb.y, pc.y)))};
+  const double least[2] = {Min(pa.x, Min(pb.x, pc.x)), Min(pa.y, Min(pb.y, pc.y))};
+  const double greatest[2] = {Max(pa.x, Max(pb.x, pc.x)), Max(pa.y, Max(pb.y, pc.y))};
   for (int a = 0; a < 2; ++a) {
-    const double l = Max(low[a], double(rect[a])), h = Min(high[a], double(rect[a + 2] - 1));
-    if (!(l <= h)) return false;
-    lo[a] = int(l);
-    hi[a] = int(h);
+    const double last = double(rect[a + 2] - 1);
+    double at;
+    if (!FirstCentre(least[a], greatest[a], double(rect[a]), last, at)) return false;
+    lo[a] = int(at);
+    hi[a] = int(Min(FloorOf(greatest[a]), last));
   }
   return true;
 }
@@ -786,13 +793,13 @@ std::size_t UvLookup::KeepForPixels(std::size_t first, std::size_t last) {
     const double extent = std::fabs(pb.x - pa.x) + std::fabs(pb.y - pa.y) + std::fabs(pc.x - pa.x) +
                           std::fabs(pc.y - pa.y);
     if (area > 1e-6 * extent * extent) continue;
-    // A pixel centre of the rectangle within its bounds: ⌈least⌉, or the rectangle's first, no
-    // more than the greatest and within the rectangle, across and down (CentresWithin, less the
-    // floors it needs only for the range).
-    const double column = Max(CeilOf(Min(pa.x, Min(pb.x, pc.x))), column0);
-    if (!(column <= Max(pa.x, Max(pb.x, pc.x)) && column <= columnLast)) continue;
-    const double row = Max(CeilOf(Min(pa.y, Min(pb.y, pc.y))), row0);
-    if (!(row <= Max(pa.y, Max(pb.y, pc.y)) && row <= rowLast)) continue;
+    // A pixel centre of the rectangle within its bounds, across and down (CentresWithin's test,
+    // without the range it goes on to find).
+    double column, row;
+    if (!FirstCentre(Min(pa.x, Min(pb.x, pc.x)), Max(pa.x, Max(pb.x, pc.x)), column0, columnLast,
+                     column) ||
+        !FirstCentre(Min(pa.y, Min(pb.y, pc.y)), Max(pa.y, Max(pb.y, pc.y)), row0, rowLast, row))
+      continue;
     // Intact (its corners are usable, since they project) and facing the camera.
     Vec3<double> cross;
     if (!OneChartNotFlat(t, cross)) continue;

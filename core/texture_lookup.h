@@ -217,9 +217,9 @@ class UvLookup {
   bool Intact(int index, Vec3<double>& cross) const;
   // Intact's test of a triangle whose corners are known to be usable.
   bool OneChartNotFlat(const std::array<int, 3>& t, Vec3<double>& cross) const;
-  // The records of the triangles in keptTriangles_ (Triangle and TriangleUv; when `withPlanes`,
-  // the heights, TrianglePlanes and the slack), in pieces that may run at once.
-  void FillRecords(const ParallelFor& parallel, bool withPlanes);
+  // The records of the triangles in keptTriangles_ (Triangle with its heights, TriangleUv,
+  // TrianglePlanes) and the slack, in pieces that may run at once.
+  void FillRecords(const ParallelFor& parallel);
   // Intact mesh triangle `index`'s Triangle (less the heights) and TriangleUv, from its
   // (b − a) × (c − a).
   void FillRecord(int index, Vec3<double> cross, Triangle& tri, TriangleUv& uv) const;
@@ -344,8 +344,9 @@ class UvLookup {
   void FillPixelTriangle(int index, PixelTriangle& kept, Triangle& tri, TriangleUv& uv) const;
   std::vector<Vec2<double>> projected_;  // per vertex: its pixel coordinates, or infinite
   std::vector<PixelTriangle> pixelTriangles_;
-  // (While building) per mesh triangle, whether it is kept; per piece of the mesh, the index of
-  // its first kept triangle, and its kept triangles' pixels.
+  // (While building) per mesh triangle, whether it is kept; per piece of the vertices, how many
+  // are usable, then per piece of the mesh, the index of its first kept triangle; and per piece
+  // of the mesh, its kept triangles' pixels.
   std::vector<char> keptForPixels_;
   std::vector<std::size_t> pieceStart_;
   std::vector<std::array<int, 4>> pieceBounds_;

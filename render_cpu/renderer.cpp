@@ -7,6 +7,8 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "core/cell_scene.h"
@@ -270,12 +272,19 @@ void RenderAll(const SceneData& scene, const RenderSettings& settings, const Til
 
 }  // namespace
 
+namespace {
+
+// The frame's width and height: the settings' where they give both, else the scene's.
+std::pair<int, int> FrameSize(const SceneData& scene, const RenderSettings& settings) {
+  if (settings.width > 0 && settings.height > 0) return {settings.width, settings.height};
+  return {scene.width, scene.height};
+}
+
+}  // namespace
+
 SceneData SizedScene(const SceneData& sceneIn, const RenderSettings& settings) {
   SceneData scene = sceneIn;
-  if (settings.width > 0 && settings.height > 0) {
-    scene.width = settings.width;
-    scene.height = settings.height;
-  }
+  std::tie(scene.width, scene.height) = FrameSize(sceneIn, settings);
   scene.camera.width = scene.width;
   scene.camera.height = scene.height;
   return scene;
@@ -293,10 +302,9 @@ FrameBuffers RenderFrame(const SceneData& sceneIn, const RenderSettings& setting
   CheckTraceSettings(settings.trace);
   // The scene at the frame's size: copied only where the settings or its camera make it differ
   // (a copy of a textured scene copies its sample meshes, megabytes a frame).
-  const bool sized = (settings.width <= 0 || settings.height <= 0 ||
-                      (settings.width == sceneIn.width && settings.height == sceneIn.height)) &&
-                     sceneIn.camera.width == sceneIn.width &&
-                     sceneIn.camera.height == sceneIn.height;
+  const auto [width, height] = FrameSize(sceneIn, settings);
+  const bool sized = width == sceneIn.width && height == sceneIn.height &&
+                     sceneIn.camera.width == width && sceneIn.camera.height == height;
   std::optional<SceneData> copy;
   if (!sized) copy = SizedScene(sceneIn, settings);
   const SceneData& scene = copy ? *copy : sceneIn;
