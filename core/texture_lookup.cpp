@@ -20,6 +20,18 @@ constexpr std::size_t kBuildPieces = 32;
 // The rasterisation tests every pixel of a triangle's bounds, row by row, when they span fewer
 // columns than this: fewer operations than finding each row's span first.
 constexpr int kNarrowColumns = 8;
+// The pixels' lookup keeps its triangles' records in the order of their first pixels, by square
+// blocks of the pixels, each by square subblocks, each row by row: the order the CPU renderer
+// asks for them in, by its cells and subcells (core/cell_scene.h).
+constexpr int kPixelBlock = 32;
+constexpr int kPixelSubblock = 8;
+constexpr std::size_t kPixelsPerBlock = std::size_t(kPixelBlock) * kPixelBlock;
+// The place of pixel (x, y) of a block in that order.
+constexpr int PlaceInBlock(int x, int y) {
+  constexpr int across = kPixelBlock / kPixelSubblock;
+  return ((y / kPixelSubblock) * across + x / kPixelSubblock) * kPixelSubblock * kPixelSubblock +
+         (y % kPixelSubblock) * kPixelSubblock + x % kPixelSubblock;
+}
 // The walks of the pixels the rasterisation leaves: at most this many steps toward a hit point.
 constexpr int kWalkSteps = 64;
 // Triangles at most each way round a vertex when the walk looks about where it stopped.
@@ -276,8 +288,8 @@ void UvLookup::BuildNear(const TextureMesh& mesh, Vec3<double> queryLo, Vec3<dou
   // its bounds, so those of every p in the query box lie in these (a cell more each side spares
   // the argument any rounding).
   const Vec3<double> grow(reach_ - near_);
-  const bool bounded = IsFinite(queryLo.x + queryLo.y + queryLo.z + queryHi.x + queryHi.y +
-                                queryHi.z);
+  const bool bounded =
+      IsFinite(queryLo.x + queryLo.y + queryLo.z + queryHi.x + queryHi.y + queryHi.z);
   if (bounded) {
     window_ = vertexGrid_.Cells(queryLo - grow, queryHi + grow, kSplit);
   } else {  // no box: every fine cell (Cells would convert infinities to cell indices)
@@ -474,9 +486,9 @@ void UvLookup::FillRecords(const ParallelFor& parallel) {
         planes.dz[k] = float(gradients[k].z);
         planes.at[k] = float(at[k]);
       }
-      reach = Max(reach, std::fabs(fromOrigin.x) + std::fabs(fromOrigin.y) +
-                             std::fabs(fromOrigin.z) +
-                             Max(tri.heights[0], Max(tri.heights[1], tri.heights[2])));
+      reach =
+          Max(reach, std::fabs(fromOrigin.x) + std::fabs(fromOrigin.y) + std::fabs(fromOrigin.z) +
+                         Max(tri.heights[0], Max(tri.heights[1], tri.heights[2])));
       ratio = Max(ratio, tri.heights[0] / tri.heights[1] + tri.heights[0] / tri.heights[2]);
     }
     reaches[std::size_t(piece)] = reach;
@@ -584,16 +596,16 @@ void UvLookup::FillTriangles(const ParallelFor& parallel, bool marked) {
   // are the same however many ran.
   const int pieces = PieceCount(parallel, triangles_.size());
   pairs_.resize(std::size_t(pieces));
-  RunPieces(parallel, pieces, triangles_.size(),
-            [&](int piece, std::size_t first, std::size_t last) {
-              // Filled apart and put back, its storage kept: the pieces' vectors share cache
-              // lines, which pushing to them in place would make the threads fight over.
-              std::vector<std::pair<std::uint32_t, int>> out = std::move(pairs_[std::size_t(piece)]);
-              out.clear();
-              for (int t = int(first); t < int(last); ++t)
-                ForEachCellOfTriangle(t, [&](std::size_t k) { out.push_back({std::uint32_t(k), t}); });
-              pairs_[std::size_t(piece)] = std::move(out);
-            });
+  RunPieces(
+      parallel, pieces, triangles_.size(), [&](int piece, std::size_t first, std::size_t last) {
+        // Filled apart and put back, its storage kept: the pieces' vectors share cache
+        // lines, which pushing to them in place would make the threads fight over.
+        std::vector<std::pair<std::uint32_t, int>> out = std::move(pairs_[std::size_t(piece)]);
+        out.clear();
+        for (int t = int(first); t < int(last); ++t)
+          ForEachCellOfTriangle(t, [&](std::size_t k) { out.push_back({std::uint32_t(k), t}); });
+        pairs_[std::size_t(piece)] = std::move(out);
+      });
   FillCells(std::size_t(blocks) * kBlock, triangleCells_.start, triangleCells_.items,
             [&](const auto& place) {
               for (int piece = 0; piece < pieces; ++piece)
@@ -655,43 +667,65 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
   reach_ = 1.5 * spacing;
   pixelNear_ = 0.1 * spacing;
 
-  // Intact triangles facing the camera whose projection's pixel bounds meet the rectangle, in
-  // the mesh's order: which they are and how many each piece of the mesh has, then their
-  // records, each piece writing its own run of them (pieces that may run at once).
+  // Intact triangles facing the camera whose projection's pixel bounds meet the rectangle, in the
+  // order of their first pixel centres by block of the rectangle's pixels, by PlaceInBlock
+  // within a block (in the mesh's order where they share a centre): the order in which the
+  // renderer asks for the pixels, so that it reads the records about as they lie rather than
+  // strewn over the whole mesh. Which triangles they are, each one's block and place in it, and how
+  // many each piece of the mesh has at each place; then the triangles by place (each piece writing
+  // its own runs), then, one pass, by block (keeping their order in one).
   const std::size_t triangleCount = mesh.triangles.size();
   const int pieces = PieceCount(parallel, triangleCount);
-  keptForPixels_.resize(triangleCount);
-  pieceStart_.assign(std::size_t(pieces) + 1, 0);
+  blockColumns_ = (rect_[2] - rect_[0] + kPixelBlock - 1) / kPixelBlock;
+  const std::size_t blocks = std::size_t(blockColumns_) *
+                             std::size_t((rect_[3] - rect_[1] + kPixelBlock - 1) / kPixelBlock);
+  keptBlock_.resize(triangleCount);
+  keptPlace_.resize(triangleCount);
+  placeCursor_.assign(std::size_t(pieces) * kPixelsPerBlock, 0);
   RunPieces(parallel, pieces, triangleCount, [&](int piece, std::size_t first, std::size_t last) {
-    pieceStart_[std::size_t(piece) + 1] = KeepForPixels(first, last);
+    KeepForPixels(first, last, &placeCursor_[std::size_t(piece) * kPixelsPerBlock]);
   });
-  for (int piece = 0; piece < pieces; ++piece)
-    pieceStart_[std::size_t(piece) + 1] += pieceStart_[std::size_t(piece)];
-  const std::size_t kept = pieceStart_[std::size_t(pieces)];
+  // Each piece's count at a place becomes where its first triangle there goes.
+  std::size_t kept = 0;
+  for (std::size_t place = 0; place < kPixelsPerBlock; ++place)
+    for (int piece = 0; piece < pieces; ++piece) {
+      std::size_t& cursor = placeCursor_[std::size_t(piece) * kPixelsPerBlock + place];
+      const std::size_t count = cursor;
+      cursor = kept;
+      kept += count;
+    }
   if (kept == 0) {
     rect_[2] = rect_[0];
     return;
   }
-  pixelTriangles_.resize(kept);
+  byPlace_.resize(kept);
+  RunPieces(parallel, pieces, triangleCount, [&](int piece, std::size_t first, std::size_t last) {
+    std::size_t* cursor = &placeCursor_[std::size_t(piece) * kPixelsPerBlock];
+    for (std::size_t index = first; index < last; ++index)
+      if (keptBlock_[index] >= 0) byPlace_[cursor[keptPlace_[index]]++] = int(index);
+  });
+  blockStart_.assign(blocks + 1, 0);
+  for (const int index : byPlace_) ++blockStart_[std::size_t(keptBlock_[std::size_t(index)]) + 1];
+  for (std::size_t block = 0; block < blocks; ++block) blockStart_[block + 1] += blockStart_[block];
   keptTriangles_.resize(kept);
+  for (const int index : byPlace_)
+    keptTriangles_[blockStart_[std::size_t(keptBlock_[std::size_t(index)])]++] = index;
+  pixelTriangles_.resize(kept);
   triangles_.resize(kept);
   triangleUvs_.resize(kept);
   // Per piece, its triangles' pixels (as rect_, inclusive): the rectangle shrinks to theirs, since
   // the rest can hold no triangle.
-  pieceBounds_.resize(std::size_t(pieces));
-  RunPieces(parallel, pieces, triangleCount, [&](int piece, std::size_t first, std::size_t last) {
+  const int fillPieces = PieceCount(parallel, kept);
+  pieceBounds_.resize(std::size_t(fillPieces));
+  RunPieces(parallel, fillPieces, kept, [&](int piece, std::size_t first, std::size_t last) {
     std::array<int, 4> bounds = {rect_[2], rect_[3], rect_[0] - 1, rect_[1] - 1};
-    std::size_t k = pieceStart_[std::size_t(piece)];
-    for (std::size_t index = first; index < last; ++index) {
-      if (!keptForPixels_[index]) continue;
+    for (std::size_t k = first; k < last; ++k) {
       PixelTriangle& triangle = pixelTriangles_[k];
-      FillPixelTriangle(int(index), triangle, triangles_[k], triangleUvs_[k]);
-      keptTriangles_[k] = int(index);
+      FillPixelTriangle(keptTriangles_[k], triangle, triangles_[k], triangleUvs_[k]);
       for (int a = 0; a < 2; ++a) {
         bounds[std::size_t(a)] = std::min(bounds[std::size_t(a)], triangle.bounds.lo[a]);
         bounds[std::size_t(a) + 2] = std::max(bounds[std::size_t(a) + 2], triangle.bounds.hi[a]);
       }
-      ++k;
     }
     pieceBounds_[std::size_t(piece)] = bounds;
   });
@@ -708,12 +742,16 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
     rect_[a] = bounds[a];
     rect_[a + 2] = bounds[a + 2] + 1;
   }
-  const std::size_t pixels = std::size_t(rect_[2] - rect_[0]) * std::size_t(rect_[3] - rect_[1]);
+  // The pixels' hits by the blocks that hold the rectangle (those of the pixels asked for).
+  pixelBlocks_.origin[0] = asked[0];
+  pixelBlocks_.origin[1] = asked[1];
+  for (int a = 0; a < 2; ++a) pixelBlocks_.first[a] = (rect_[a] - asked[a]) / kPixelBlock;
+  pixelBlocks_.across = (rect_[2] - 1 - asked[0]) / kPixelBlock - pixelBlocks_.first[0] + 1;
+  const int blockRows = (rect_[3] - 1 - asked[1]) / kPixelBlock - pixelBlocks_.first[1] + 1;
   // Storage kept from an earlier build is not cleared here (a resize fills only what it adds):
-  // each band of Rasterise clears its own rows.
-  pixelTriangle_.resize(pixels);
-  pixelDepth_.resize(pixels);
-  Rasterise(parallel);
+  // each band of Rasterise clears its own blocks.
+  pixelHits_.resize(std::size_t(pixelBlocks_.across) * std::size_t(blockRows) * kPixelsPerBlock);
+  Rasterise(parallel, blockRows);
   // For the pixels the rasterisation leaves, walks across the mesh: the triangles across each
   // edge, and each triangle's records as a walk first reaches it.
   if (mesh.twins.size() == 3 * mesh.triangles.size()) {
@@ -730,6 +768,16 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
     recordState_[t].store(kRecordNone, std::memory_order_relaxed);
   records_.resize(triangleCount);
   std::copy(asked, asked + 4, request_);
+}
+
+inline std::size_t UvLookup::PixelBlocks::Index(int x, int y) const {
+  // From the origin: x, y are pixels asked for, at or beyond it.
+  const unsigned across = unsigned(x - origin[0]), down = unsigned(y - origin[1]);
+  const std::size_t block =
+      std::size_t(down / kPixelBlock - unsigned(first[1])) * std::size_t(this->across) +
+      std::size_t(across / kPixelBlock - unsigned(first[0]));
+  return block * kPixelsPerBlock +
+         std::size_t(PlaceInBlock(int(across % kPixelBlock), int(down % kPixelBlock)));
 }
 
 namespace {
@@ -765,9 +813,9 @@ double ProjectedArea(const Vec2<double>& pa, const Vec2<double>& pb, const Vec2<
 
 }  // namespace
 
-std::size_t UvLookup::KeepForPixels(std::size_t first, std::size_t last) {
-  // What every triangle's test reads, in locals: the flags' stores (chars, which may alias
-  // anything) would otherwise make each test load them again.
+void UvLookup::KeepForPixels(std::size_t first, std::size_t last, std::size_t* counts) {
+  // What every triangle's test reads, in locals: the stores of the blocks, places and counts would
+  // otherwise make each test load them again.
   const TextureMesh& mesh = *mesh_;
   const std::array<int, 3>* triangles = mesh.triangles.data();
   const Vec2<double>* projected = projected_.data();
@@ -776,10 +824,11 @@ std::size_t UvLookup::KeepForPixels(std::size_t first, std::size_t last) {
   const double row0 = double(rect_[1]), rowLast = double(rect_[3] - 1);
   const bool orthographic = camera_.orthographic;
   const Vec3<double> eye = camera_.position, back = -camera_.forward;
-  char* kept = keptForPixels_.data();
-  std::size_t count = 0;
+  const int x0 = rect_[0], y0 = rect_[1], blockColumns = blockColumns_;
+  int* block = keptBlock_.data();
+  std::uint16_t* place = keptPlace_.data();
   for (std::size_t index = first; index < last; ++index) {
-    kept[index] = 0;
+    block[index] = -1;
     const std::array<int, 3>& t = triangles[index];
     if (t[0] < 0 || t[0] >= n || t[1] < 0 || t[1] >= n || t[2] < 0 || t[2] >= n) continue;
     // On the projection first, which costs less than the tests in space. Its area is
@@ -805,10 +854,12 @@ std::size_t UvLookup::KeepForPixels(std::size_t first, std::size_t last) {
     if (!OneChartNotFlat(t, cross)) continue;
     const Vec3<double> toward = orthographic ? back : eye - mesh.positions[std::size_t(t[0])];
     if (!(glm::dot(cross, toward) > 0.0)) continue;
-    kept[index] = 1;
-    ++count;
+    const int across = int(column) - x0, down = int(row) - y0;
+    block[index] = (down / kPixelBlock) * blockColumns + across / kPixelBlock;
+    const int at = PlaceInBlock(across % kPixelBlock, down % kPixelBlock);
+    place[index] = std::uint16_t(at);
+    ++counts[at];
   }
-  return count;
 }
 
 void UvLookup::FillPixelTriangle(int index, PixelTriangle& kept, Triangle& tri,
@@ -834,23 +885,27 @@ void UvLookup::FillPixelTriangle(int index, PixelTriangle& kept, Triangle& tri,
   kept.index = index;
 }
 
-// Row bands of the rectangle, each on its own: every kept triangle over the band's pixels within
-// its bounds whose centres its edge functions put inside, at the parameter where the pixel's ray
-// meets its plane. A pixel keeps the least parameter, the lower index of equals: the same in any
-// order and however the rows are banded.
-void UvLookup::Rasterise(const ParallelFor& parallel) {
-  const int x0 = rect_[0], y0 = rect_[1], width = rect_[2] - rect_[0];
-  const std::size_t rows = std::size_t(rect_[3] - y0);
+// Bands of the rectangle's rows of blocks, each on its own: every kept triangle over the band's
+// pixels within its bounds whose centres its edge functions put inside, at the parameter where
+// the pixel's ray meets its plane. A pixel keeps the least parameter, the lower index of equals:
+// the same in any order and however the rows are banded.
+void UvLookup::Rasterise(const ParallelFor& parallel, int blockRows) {
+  const int y0 = rect_[1];
+  // The first pixel row of block row `b` (from the first) within the rectangle's.
+  const int firstRow = pixelBlocks_.origin[1] + pixelBlocks_.first[1] * kPixelBlock;
+  auto topOf = [&](std::size_t b) { return std::max(firstRow + int(b) * kPixelBlock, y0); };
+  const std::size_t rows = std::size_t(blockRows);
   // The triangles of each band, in index order (a band reads only its own); one band, on one
   // thread, reads them all.
   const int bands = PieceCount(parallel, rows);
   const int count = int(triangles_.size());
   if (bands > 1) {
-    std::vector<int> bandOfRow(rows);
-    for (int b = 0; b < bands; ++b)
-      for (std::size_t y = rows * std::size_t(b) / std::size_t(bands);
-           y < rows * std::size_t(b + 1) / std::size_t(bands); ++y)
-        bandOfRow[y] = b;
+    std::vector<int> bandOfRow(std::size_t(rect_[3] - y0));
+    for (int b = 0; b < bands; ++b) {
+      const int from = topOf(rows * std::size_t(b) / std::size_t(bands));
+      const int to = topOf(rows * std::size_t(b + 1) / std::size_t(bands));
+      for (int y = from; y < std::min(to, rect_[3]); ++y) bandOfRow[std::size_t(y - y0)] = b;
+    }
     FillCells(std::size_t(bands), bandStart_, bandTriangles_, [&](const auto& place) {
       for (int t = 0; t < count; ++t) {
         const CellRange& r = pixelTriangles_[std::size_t(t)].bounds;
@@ -860,13 +915,13 @@ void UvLookup::Rasterise(const ParallelFor& parallel) {
       }
     });
   }
+  const std::size_t blockRow = std::size_t(pixelBlocks_.across) * kPixelsPerBlock;
   RunPieces(parallel, bands, rows, [&](int band, std::size_t first, std::size_t last) {
-    const std::size_t from = first * std::size_t(width), to = last * std::size_t(width);
-    std::fill(pixelTriangle_.begin() + std::ptrdiff_t(from),
-              pixelTriangle_.begin() + std::ptrdiff_t(to), -1);
-    std::fill(pixelDepth_.begin() + std::ptrdiff_t(from), pixelDepth_.begin() + std::ptrdiff_t(to),
-              Infinity<double>());
-    const int top = y0 + int(first), bottom = y0 + int(last) - 1;
+    std::fill(pixelHits_.begin() + std::ptrdiff_t(first * blockRow),
+              pixelHits_.begin() + std::ptrdiff_t(last * blockRow),
+              PixelHit{Infinity<double>(), -1});
+    const int top = topOf(first);
+    const int bottom = std::min(firstRow + int(last) * kPixelBlock, rect_[3]) - 1;
     const int items = bands > 1 ? bandStart_[std::size_t(band) + 1] : count;
     for (int item = bands > 1 ? bandStart_[std::size_t(band)] : 0; item < items; ++item) {
       const int t = bands > 1 ? bandTriangles_[std::size_t(item)] : item;
@@ -874,8 +929,9 @@ void UvLookup::Rasterise(const ParallelFor& parallel) {
       const int j0 = std::max(r.lo[1], top), j1 = std::min(r.hi[1], bottom);
       const Triangle& tri = triangles_[std::size_t(t)];
       const PixelEdges& e = pixelTriangles_[std::size_t(t)].edges;
-      // The ray's parameter at the plane, dot(a − origin, N) / dot(direction, N), from the
-      // pixel's terms along the camera's axes: per row, then a product per pixel.
+      const int index = keptTriangles_[std::size_t(t)];  // equals go to the lower one in the mesh
+      // The ray's parameter at the plane, dot(a − origin, N) / dot(direction, N), from
+      // the pixel's terms along the camera's axes: per row, then a product per pixel.
       const double alongRight = glm::dot(camera_.right, tri.normal);
       const double alongUp = glm::dot(camera_.up, tri.normal);
       const double alongForward = glm::dot(camera_.forward, tri.normal);
@@ -887,8 +943,8 @@ void UvLookup::Rasterise(const ParallelFor& parallel) {
         for (int k = 0; k < 3; ++k) inverse[k] = 1.0 / e.di[k];
       for (int j = j0; j <= j1; ++j) {
         const double rowTerm = rays_.DownScale(j) * alongUp;
-        // The row's span within a pixel of where the edges cross it, or its bounds for a narrow
-        // triangle (the test below decides).
+        // The row's span within a pixel of where the edges cross it, or its bounds for a
+        // narrow triangle (the test below decides).
         double first = r.lo[0], last = r.hi[0];
         if (!narrow) {
           for (int k = 0; k < 3; ++k) {
@@ -908,10 +964,11 @@ void UvLookup::Rasterise(const ParallelFor& parallel) {
           const double s = camera_.orthographic ? (toPlane - rowTerm - columnTerm) / alongForward
                                                 : toPlane / (alongForward + rowTerm + columnTerm);
           if (!(s > 0.0) || !IsFinite(s)) continue;
-          const std::size_t k = std::size_t(j - y0) * std::size_t(width) + std::size_t(i - x0);
-          if (s < pixelDepth_[k] || (s == pixelDepth_[k] && pixelTriangle_[k] > t)) {
-            pixelDepth_[k] = s;
-            pixelTriangle_[k] = t;
+          PixelHit& hit = pixelHits_[pixelBlocks_.Index(i, j)];
+          if (s < hit.depth ||
+              (s == hit.depth && keptTriangles_[std::size_t(hit.triangle)] > index)) {
+            hit.depth = s;
+            hit.triangle = t;
           }
         }
       }
@@ -928,20 +985,17 @@ bool UvLookup::AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit)
 
 bool UvLookup::AtPixel(int i, int j, const Vec3<double>& origin, const Vec3<double>& direction,
                        Vec3<double> p, Vec3<double> n, UvHit& hit) const {
-  const int width = rect_[2] - rect_[0];
-  auto at = [&](int x, int y) {
-    return std::size_t(y - rect_[1]) * std::size_t(width) + std::size_t(x - rect_[0]);
-  };
   if (i < request_[0] || i >= request_[2] || j < request_[1] || j >= request_[3]) return false;
   auto facing = [&](int t) {
     return glm::dot(triangles_[std::size_t(t)].normal, n) > kTriangleAgreement;
   };
   // A pixel beyond the triangles' pixels has none of its own, but may have some about it.
   const bool within = i >= rect_[0] && i < rect_[2] && j >= rect_[1] && j < rect_[3];
-  const int own = within ? pixelTriangle_[at(i, j)] : -1;
+  const PixelHit ownHit = within ? pixelHits_[pixelBlocks_.Index(i, j)] : PixelHit{0.0, -1};
+  const int own = ownHit.triangle;
   if (own >= 0 && facing(own)) {
     const Triangle& tri = triangles_[std::size_t(own)];
-    const Vec3<double> q = origin + pixelDepth_[at(i, j)] * direction;
+    const Vec3<double> q = origin + ownHit.depth * direction;
     const Vec3<double> ap = q - tri.a, d = q - p;
     if (glm::dot(d, d) < pixelNear_ * pixelNear_) {
       const double ly = glm::dot(ap, tri.g1), lz = glm::dot(ap, tri.g2);
@@ -958,13 +1012,14 @@ bool UvLookup::AtPixel(int i, int j, const Vec3<double>& origin, const Vec3<doub
   Vec3<double> barycentric(0.0);
   for (int y = std::max(j - kAround, rect_[1]); y <= std::min(j + kAround, rect_[3] - 1); ++y)
     for (int x = std::max(i - kAround, rect_[0]); x <= std::min(i + kAround, rect_[2] - 1); ++x) {
-      const int t = pixelTriangle_[at(x, y)];
+      const int t = pixelHits_[pixelBlocks_.Index(x, y)].triangle;
       if (t < 0 || std::find(seen, seen + seenCount, t) != seen + seenCount) continue;
       seen[seenCount++] = t;
       if (!facing(t)) continue;
       Vec3<double> w;
       const double d2 = ClosestOn(triangleUvs_[std::size_t(t)].v, p, w);
-      if (d2 < best2 || (d2 == best2 && t < nearest)) {
+      if (d2 < best2 || (d2 == best2 && nearest >= 0 &&
+                         keptTriangles_[std::size_t(t)] < keptTriangles_[std::size_t(nearest)])) {
         best2 = d2;
         nearest = t;
         barycentric = w;
@@ -1279,7 +1334,8 @@ int UvLookup::NearestTriangle(const CellRange& cells, const Probe& probe, double
       if (t == first || BoundOf(probe, t).squared > best2) continue;
       Vec3<double> w;
       const double d2 = exact(t, w);
-      if (d2 < best2 || (d2 == best2 && t < nearest)) {
+      if (d2 < best2 || (d2 == best2 && nearest >= 0 &&
+                         keptTriangles_[std::size_t(t)] < keptTriangles_[std::size_t(nearest)])) {
         best2 = d2;
         nearest = t;
         barycentric = w;

@@ -227,7 +227,8 @@ class UvLookup {
   // Lists the kept triangles in their fine cells; when `marked`, only in vertex cells marked near
   // a point query.
   void FillTriangles(const ParallelFor& parallel, bool marked);
-  void Rasterise(const ParallelFor& parallel);
+  // `blockRows`: the rows of blocks that pixelHits_ holds.
+  void Rasterise(const ParallelFor& parallel, int blockRows);
   double Period(int chart) const;
   bool NormalAgrees(int vertex, Vec3<double> n) const;
   // A query point and normal, and what the float test takes of them, each in four lanes (one
@@ -280,7 +281,8 @@ class UvLookup {
   const TextureMesh* mesh_ = nullptr;
   std::vector<char> usable_;                 // per vertex: finite, with uv and chart
   std::vector<Vec3<double>> vertexNormals_;  // unit, area-weighted; 0 without an intact triangle
-  // The intact, non-degenerate ones that a query in the box may find, in the mesh's order
+  // The intact, non-degenerate ones that a query in the box may find, in the mesh's order (after
+  // BuildForPixels, the kept ones, by block of pixels and in the mesh's order within a block)
   std::vector<Triangle> triangles_;
   std::vector<TrianglePlanes> planes_;       // theirs, by the same index
   std::vector<TriangleUv> triangleUvs_;
@@ -323,8 +325,20 @@ class UvLookup {
   int rect_[4] = {0, 0, 0, 0};     // x0, y0, x1, y1: the kept triangles' pixels
   int request_[4] = {0, 0, 0, 0};  // the pixels asked for; none until a build for pixels
   double pixelNear_ = 0.0;         // a tenth of the spacing
-  std::vector<int> pixelTriangle_;
-  std::vector<double> pixelDepth_;
+  struct PixelHit {
+    double depth;
+    int triangle;
+  };
+  // Where pixel (x, y) of the rectangle keeps its PixelHit: by square blocks of pixels from
+  // `origin` (the first pixel asked for), those from block `first` (across, down) on, `across` to
+  // a row of them, each block by PlaceInBlock.
+  struct PixelBlocks {
+    int origin[2] = {0, 0}, first[2] = {0, 0};
+    int across = 0;
+    std::size_t Index(int x, int y) const;
+  };
+  PixelBlocks pixelBlocks_;
+  std::vector<PixelHit> pixelHits_;
   // Per kept triangle, its edge functions di·i + dj·j + at at pixel centres (ProjectToPixel's
   // coordinates), all three ≥ 0 inside, and its pixels' bounds (inclusive, lo/hi [0] columns,
   // [1] rows).
@@ -336,19 +350,28 @@ class UvLookup {
     CellRange bounds;
     PixelEdges edges;
   };
-  // Marks in keptForPixels_ the mesh triangles of [first, last) that the rasterisation keeps:
-  // intact, facing the camera, and with a pixel centre of the rectangle within their
-  // projection's bounds. Their number.
-  std::size_t KeepForPixels(std::size_t first, std::size_t last);
+  // Gives in keptBlock_ and keptPlace_ each mesh triangle of [first, last) that the
+  // rasterisation keeps (intact, facing the camera, and with a pixel centre of the rectangle
+  // within their projection's bounds) the block of its first such centre and the centre's place
+  // in the block, −1 as the block of the others, and counts the kept ones per place in `counts`.
+  void KeepForPixels(std::size_t first, std::size_t last, std::size_t* counts);
   // A kept triangle's records and what the rasterisation needs of it.
   void FillPixelTriangle(int index, PixelTriangle& kept, Triangle& tri, TriangleUv& uv) const;
   std::vector<Vec2<double>> projected_;  // per vertex: its pixel coordinates, or infinite
   std::vector<PixelTriangle> pixelTriangles_;
-  // (While building) per mesh triangle, whether it is kept; per piece of the vertices, how many
-  // are usable, then per piece of the mesh, the index of its first kept triangle; and per piece
-  // of the mesh, its kept triangles' pixels.
-  std::vector<char> keptForPixels_;
+  // (While building) per piece of the vertices, how many are usable; per mesh triangle, the
+  // block of pixels it is kept in (−1 where it is not) and its place there; per piece of the
+  // mesh and place (piece by piece), its kept triangles there, then where the next of them goes;
+  // the kept triangles by place; per block, where its first kept triangle goes, then its next;
+  // per piece of the records, their pixels. The blocks are the rectangle's, kPixelBlock pixels
+  // square, row by row, blockColumns_ to a row; a place is a pixel's within its block, row by row.
   std::vector<std::size_t> pieceStart_;
+  std::vector<int> keptBlock_;
+  std::vector<std::uint16_t> keptPlace_;
+  std::vector<std::size_t> placeCursor_;
+  std::vector<int> byPlace_;
+  std::vector<std::size_t> blockStart_;
+  int blockColumns_ = 0;
   std::vector<std::array<int, 4>> pieceBounds_;
   std::vector<int> bandStart_, bandTriangles_;  // the kept triangles by row band, as Grid's cells
 

@@ -812,6 +812,39 @@ TEST(UvLookup, PixelNoTriangleAboutItPlacesIsPlacedByAWalk) {
   EXPECT_GT(placed, 40);
 }
 
+TEST(UvLookup, PixelsTakeTheTriangleFirstInTheMeshOfEqualOnes) {
+  // Two sheets in the plane z = 0, one of large triangles and one of small, in charts 0 and 1:
+  // every pixel's ray meets both at the same parameter, bit for bit (each triangle's normal is
+  // +z exactly, its sides being powers of 2), so each pixel takes the one first in the mesh,
+  // whichever sheet's triangles begin nearer the frame's first pixels.
+  const CameraView<double> camera =
+      MakeCamera({0.1, 0.2, 3.0}, {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, false, 60.0, 0.0, 80, 72);
+  for (const int first : {0, 1}) {
+    TextureMesh mesh;
+    mesh.spacing = 0.05;
+    mesh.uPeriods = {0.0, 0.0};
+    auto uv = [](Vec3<double> p) { return Vec2<double>(p.x, p.y); };
+    for (const int chart : {first, 1 - first}) {
+      if (chart == 0) AddSheet(mesh, {-3.0, -3.0, 0.0}, 7, 7, 1.0, 0, false, uv);
+      if (chart == 1) AddSheet(mesh, {-3.0, -3.0, 0.0}, 97, 97, 0.0625, 1, false, uv);
+    }
+    UvLookup lookup;
+    lookup.BuildForPixels(mesh, camera, 0, 0, camera.width, camera.height);
+    int answered = 0;
+    for (int j = 0; j < camera.height; ++j)
+      for (int i = 0; i < camera.width; ++i) {
+        const Ray<double> ray = CameraRay(camera, i, j);
+        const Vec3<double> p = ray.origin - ray.origin.z / ray.direction.z * ray.direction;
+        UvHit hit;
+        ASSERT_TRUE(lookup.AtPixel(i, j, p, kUp, hit)) << i << ", " << j;
+        EXPECT_EQ(hit.chart, first) << i << ", " << j;
+        EXPECT_NEAR(hit.uv.x, p.x, 1e-9);
+        ++answered;
+      }
+    EXPECT_EQ(answered, camera.width * camera.height);
+  }
+}
+
 TEST(UvLookup, PixelFindsNothingFacingAwayFarOrOutsideItsRectangle) {
   const TextureMesh mesh = IcoSphere();
   const CameraView<double> camera = SphereCameras(48, 36)[0];
