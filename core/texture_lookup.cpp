@@ -50,6 +50,8 @@ constexpr double kVertexAgreement = 0.3;
 // Four floats in one register, GCC's and Clang's vector extension: the arithmetic is lane by lane,
 // rounded as the scalar expression would be.
 typedef float Float4 __attribute__((vector_size(16)));
+typedef double Double2 __attribute__((vector_size(16)));
+typedef std::int64_t Long2 __attribute__((vector_size(16)));
 typedef std::int32_t Int4 __attribute__((vector_size(16)));
 constexpr Int4 kAbsFirst = {0x7fffffff, -1, -1, -1};  // the bits of |x| in the first lane only
 
@@ -622,8 +624,8 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
   rect_[2] = std::max(x0, x1);
   rect_[3] = std::max(y0, y1);
   std::fill(request_, request_ + 4, 0);  // until the build is done, no pixel is asked for
-  pixelTriangles_.clear();
-  keptTriangles_.clear();
+  // The records are not cleared: they are resized to the kept triangles and written over, so
+  // that a rebuild touches only what it writes.
   if (rect_[0] == rect_[2] || rect_[1] == rect_[3]) {
     rect_[2] = rect_[0];  // no pixel: every AtPixel is outside
     return;
@@ -954,22 +956,28 @@ void UvLookup::Rasterise(const ParallelFor& parallel, int blockRows) {
           }
           if (!(first <= last)) continue;  // then both lie within the bounds
         }
-        for (int i = int(first); i <= int(last); ++i) {
-          // Evaluated as di·i + dj·j + at, whatever the order of the pixels.
-          const bool inside = (e.di[0] * i + e.dj[0] * j + e.at[0] >= 0.0) &
-                              (e.di[1] * i + e.dj[1] * j + e.at[1] >= 0.0) &
-                              (e.di[2] * i + e.dj[2] * j + e.at[2] >= 0.0);
-          if (!inside) continue;
+        auto consider = [&](int i) {
           const double columnTerm = rays_.AcrossScale(i) * alongRight;
           const double s = camera_.orthographic ? (toPlane - rowTerm - columnTerm) / alongForward
                                                 : toPlane / (alongForward + rowTerm + columnTerm);
-          if (!(s > 0.0) || !IsFinite(s)) continue;
+          if (!(s > 0.0) || !IsFinite(s)) return;
           PixelHit& hit = pixelHits_[pixelBlocks_.Index(i, j)];
           if (s < hit.depth ||
               (s == hit.depth && keptTriangles_[std::size_t(hit.triangle)] > index)) {
             hit.depth = s;
             hit.triangle = t;
           }
+        };
+        // Two pixels at a time, each edge function evaluated as di·i + dj·j + at (lane by lane,
+        // rounded as the scalar expression is), whatever the order of the pixels.
+        const double dj[3] = {e.dj[0] * j, e.dj[1] * j, e.dj[2] * j};
+        for (int i = int(first); i <= int(last); i += 2) {
+          const Double2 x = Double2{double(i), double(i) + 1.0};
+          const Long2 inside = (Double2{e.di[0], e.di[0]} * x + dj[0] + e.at[0] >= 0.0) &
+                               (Double2{e.di[1], e.di[1]} * x + dj[1] + e.at[1] >= 0.0) &
+                               (Double2{e.di[2], e.di[2]} * x + dj[2] + e.at[2] >= 0.0);
+          if (inside[0]) consider(i);
+          if (inside[1] && i + 1 <= int(last)) consider(i + 1);
         }
       }
     }
