@@ -774,12 +774,12 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
 
 inline std::size_t UvLookup::PixelBlocks::Index(int x, int y) const {
   // From the origin: x, y are pixels asked for, at or beyond it.
-  const unsigned across = unsigned(x - origin[0]), down = unsigned(y - origin[1]);
+  const unsigned dx = unsigned(x - origin[0]), dy = unsigned(y - origin[1]);
   const std::size_t block =
-      std::size_t(down / kPixelBlock - unsigned(first[1])) * std::size_t(this->across) +
-      std::size_t(across / kPixelBlock - unsigned(first[0]));
+      std::size_t(dy / kPixelBlock - unsigned(first[1])) * std::size_t(across) +
+      std::size_t(dx / kPixelBlock - unsigned(first[0]));
   return block * kPixelsPerBlock +
-         std::size_t(PlaceInBlock(int(across % kPixelBlock), int(down % kPixelBlock)));
+         std::size_t(PlaceInBlock(int(dx % kPixelBlock), int(dy % kPixelBlock)));
 }
 
 namespace {

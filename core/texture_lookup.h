@@ -282,7 +282,8 @@ class UvLookup {
   std::vector<char> usable_;                 // per vertex: finite, with uv and chart
   std::vector<Vec3<double>> vertexNormals_;  // unit, area-weighted; 0 without an intact triangle
   // The intact, non-degenerate ones that a query in the box may find, in the mesh's order (after
-  // BuildForPixels, the kept ones, by block of pixels and in the mesh's order within a block)
+  // BuildForPixels, the kept ones, by the block of their first pixel centre and its place there,
+  // in the mesh's order where they share it)
   std::vector<Triangle> triangles_;
   std::vector<TrianglePlanes> planes_;       // theirs, by the same index
   std::vector<TriangleUv> triangleUvs_;
@@ -316,10 +317,10 @@ class UvLookup {
   static void FromRecord(const Triangle& tri, const TriangleUv& uv, const Vec3<double>& barycentric,
                          UvHit& hit);
 
-  // BuildForPixels: per pixel of the rectangle (row by row from (x0, y0)), the triangle its ray
-  // meets first, or −1, and the ray's parameter there along CameraDirection (perspective) or
-  // CameraView::forward (orthographic) from the pixel's origin; per kept triangle, its pixels'
-  // bounds (inclusive).
+  // BuildForPixels: per pixel of the rectangle (a PixelHit, where pixelBlocks_ says), the
+  // triangle its ray meets first, or −1, and the ray's parameter there along CameraDirection
+  // (perspective) or CameraView::forward (orthographic) from the pixel's origin; per kept
+  // triangle, its pixels' bounds (inclusive).
   CameraView<double> camera_{};
   PixelRays rays_;
   int rect_[4] = {0, 0, 0, 0};     // x0, y0, x1, y1: the kept triangles' pixels
@@ -364,7 +365,8 @@ class UvLookup {
   // mesh and place (piece by piece), its kept triangles there, then where the next of them goes;
   // the kept triangles by place; per block, where its first kept triangle goes, then its next;
   // per piece of the records, their pixels. The blocks are the rectangle's, kPixelBlock pixels
-  // square, row by row, blockColumns_ to a row; a place is a pixel's within its block, row by row.
+  // square, row by row, blockColumns_ to a row; a place is a pixel's within its block, as
+  // PlaceInBlock orders them.
   std::vector<std::size_t> pieceStart_;
   std::vector<int> keptBlock_;
   std::vector<std::uint16_t> keptPlace_;
@@ -373,7 +375,8 @@ class UvLookup {
   std::vector<std::size_t> blockStart_;
   int blockColumns_ = 0;
   std::vector<std::array<int, 4>> pieceBounds_;
-  std::vector<int> bandStart_, bandTriangles_;  // the kept triangles by row band, as Grid's cells
+  // The kept triangles by band of rows of blocks, as Grid's cells.
+  std::vector<int> bandStart_, bandTriangles_;
 
   // The walks of the pixels the rasterisation leaves: the twins they cross by (the mesh's, or
   // twins_ paired here).
