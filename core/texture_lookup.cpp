@@ -884,7 +884,6 @@ void UvLookup::FillPixelTriangle(int index, PixelTriangle& kept, Triangle& tri,
     edges.dj[e] = sign * (to.x - from.x);
     edges.at[e] = -(edges.di[e] * from.x + edges.dj[e] * from.y);
   }
-  kept.index = index;
 }
 
 // Bands of the rectangle's rows of blocks, each on its own: every kept triangle over the band's

@@ -347,7 +347,6 @@ class UvLookup {
     double di[3], dj[3], at[3];
   };
   struct PixelTriangle {
-    int index;  // in the mesh
     CellRange bounds;
     PixelEdges edges;
   };
