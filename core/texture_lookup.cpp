@@ -80,6 +80,11 @@ Float4 PlaneDistances(const float (&dx)[4], const float (&dy)[4], const float (&
 
 bool Finite(Vec3<double> v) { return IsFinite(v.x) && IsFinite(v.y) && IsFinite(v.z); }
 
+// Whether vertex v of the mesh can carry coordinates: finite, with a uv and a chart.
+bool Usable(const TextureMesh& mesh, std::size_t v) {
+  return Finite(mesh.positions[v]) && v < mesh.uvs.size() && v < mesh.charts.size();
+}
+
 // Barycentric coordinates of the point of triangle abc nearest to p (Ericson, Real-Time
 // Collision Detection §5.1.5): by Voronoi region, vertices, then edges, then the face.
 Vec3<double> ClosestBarycentric(Vec3<double> p, Vec3<double> a, Vec3<double> b, Vec3<double> c) {
@@ -403,8 +408,7 @@ int UvLookup::MarkUsable(Vec3<double>& lo, Vec3<double>& hi) {
   hi = Vec3<double>(-Infinity<double>());
   int usableCount = 0;
   for (int v = 0; v < n; ++v) {
-    if (!Finite(mesh.positions[v]) || v >= int(mesh.uvs.size()) || v >= int(mesh.charts.size()))
-      continue;
+    if (!Usable(mesh, std::size_t(v))) continue;
     usable_[v] = 1;
     ++usableCount;
     lo = glm::min(lo, mesh.positions[v]);
@@ -630,7 +634,7 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
     rect_[2] = rect_[0];  // no pixel: every AtPixel is outside
     return;
   }
-  // The usable vertices (as MarkUsable marks them) and where they project, in pieces that may run
+  // The usable vertices and where they project, in pieces that may run
   // at once; a triangle with a corner behind a perspective camera is left out (its projection has
   // no finite hull).
   const std::size_t vertexCount = mesh.positions.size();
@@ -642,8 +646,7 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
             [&](int piece, std::size_t first, std::size_t last) {
               std::size_t count = 0;
               for (std::size_t v = first; v < last; ++v) {
-                const bool usable =
-                    Finite(mesh.positions[v]) && v < mesh.uvs.size() && v < mesh.charts.size();
+                const bool usable = Usable(mesh, v);
                 usable_[v] = usable;
                 count += usable;
                 double i, j;
@@ -888,8 +891,8 @@ void UvLookup::FillPixelTriangle(int index, PixelTriangle& kept, Triangle& tri,
 
 // Bands of the rectangle's rows of blocks, each on its own: every kept triangle over the band's
 // pixels within its bounds whose centres its edge functions put inside, at the parameter where
-// the pixel's ray meets its plane. A pixel keeps the least parameter, the lower index of equals:
-// the same in any order and however the rows are banded.
+// the pixel's ray meets its plane. A pixel keeps the least parameter, of equals the one first in
+// the mesh: the same in any order and however the rows are banded.
 void UvLookup::Rasterise(const ParallelFor& parallel, int blockRows) {
   const int y0 = rect_[1];
   // The first pixel row of block row `b` (from the first) within the rectangle's.
@@ -1341,8 +1344,7 @@ int UvLookup::NearestTriangle(const CellRange& cells, const Probe& probe, double
       if (t == first || BoundOf(probe, t).squared > best2) continue;
       Vec3<double> w;
       const double d2 = exact(t, w);
-      if (d2 < best2 || (d2 == best2 && nearest >= 0 &&
-                         keptTriangles_[std::size_t(t)] < keptTriangles_[std::size_t(nearest)])) {
+      if (d2 < best2 || (d2 == best2 && t < nearest)) {
         best2 = d2;
         nearest = t;
         barycentric = w;

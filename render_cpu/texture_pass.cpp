@@ -590,22 +590,27 @@ std::vector<char> TexturedObjects(const SceneData& scene) {
   return textured;
 }
 
-void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads, bool uv) {
-  if (scene.textured.empty()) return;
+std::vector<TexturedHit> TexturedHitsOf(const SceneData& scene, const FrameBuffers& geometry) {
+  if (scene.textured.empty()) return {};
   const std::size_t pixels =
-      std::size_t(std::max(frame.width, 0)) * std::size_t(std::max(frame.height, 0));
-  CheckSize(frame.depth.size(), pixels, "depth");
-  CheckSize(frame.normal.size(), 3 * pixels, "normal");
-  CheckSize(frame.object.size(), pixels, "object");
+      std::size_t(std::max(geometry.width, 0)) * std::size_t(std::max(geometry.height, 0));
+  CheckSize(geometry.depth.size(), pixels, "depth");
+  CheckSize(geometry.normal.size(), 3 * pixels, "normal");
+  CheckSize(geometry.object.size(), pixels, "object");
   const std::vector<char> textured = TexturedObjects(scene);
   std::vector<TexturedHit> hits;
   for (std::size_t idx = 0; idx < pixels; ++idx) {
-    const int object = frame.object[idx];
+    const int object = geometry.object[idx];
     if (object < 0 || object >= int(textured.size()) || !textured[std::size_t(object)]) continue;
-    const float* n = &frame.normal[idx * 3];
-    hits.push_back({std::uint32_t(idx), object, frame.depth[idx], {n[0], n[1], n[2]}});
+    const float* n = &geometry.normal[idx * 3];
+    hits.push_back({std::uint32_t(idx), object, geometry.depth[idx], {n[0], n[1], n[2]}});
   }
-  TextureHits(scene, hits, frame, threads, uv);
+  return hits;
+}
+
+void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads, bool uv) {
+  if (scene.textured.empty()) return;
+  TextureHits(scene, TexturedHitsOf(scene, frame), frame, threads, uv);
 }
 
 }  // namespace fm

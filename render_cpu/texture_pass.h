@@ -55,6 +55,11 @@ std::vector<char> TexturedObjects(const SceneData& scene);
 // no object; both are checked before any pixel changes. `threads` as RenderSettings::threads.
 void ApplyTextures(const SceneData& scene, FrameBuffers& frame, int threads = 0, bool uv = true);
 
+// The hits of the frame's pixels of textured objects, as its depth, normal and object buffers
+// hold them, in pixel order (none when nothing is textured). Throws ValueError when a buffer does
+// not have the frame's size.
+std::vector<TexturedHit> TexturedHitsOf(const SceneData& scene, const FrameBuffers& geometry);
+
 // The same pass on the hits alone, in any order (each pixel at most once): `frame` needs only
 // its rgba; its uv buffer is filled as above when `uv`. A hit of an untextured object is left as
 // it is. Gives the same bits as ApplyTextures on buffers holding the same values. Throws as

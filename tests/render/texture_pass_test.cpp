@@ -377,19 +377,6 @@ TEST(TexturePass, RenderFrameTexturesAsThePassOnTheGeometryBuffers) {
   });
 }
 
-// The hits of a frame's textured pixels, as ApplyTextures gathers them from its buffers.
-std::vector<TexturedHit> HitsOf(const SceneData& scene, const FrameBuffers& geometry) {
-  const std::vector<char> textured = TexturedObjects(scene);
-  std::vector<TexturedHit> hits;
-  for (std::size_t idx = 0; idx < geometry.object.size(); ++idx) {
-    const int object = geometry.object[idx];
-    if (object < 0 || object >= int(textured.size()) || !textured[std::size_t(object)]) continue;
-    const float* n = &geometry.normal[idx * 3];
-    hits.push_back({std::uint32_t(idx), object, geometry.depth[idx], {n[0], n[1], n[2]}});
-  }
-  return hits;
-}
-
 // A pass whose constructor leaves the lookups (as RenderFrame's does, to build them on one of
 // its threads) is not ready until BuildLookups, and then colours as one built at once.
 TEST(TexturePass, LookupsLeftToBuildLookupsColourAsThoseBuiltAtOnce) {
@@ -397,7 +384,7 @@ TEST(TexturePass, LookupsLeftToBuildLookupsColourAsThoseBuiltAtOnce) {
     const FrameBuffers geometry = Geometry(scene);
     FrameBuffers expected = geometry;
     ApplyTextures(scene, expected, 2);
-    const std::vector<TexturedHit> hits = HitsOf(scene, geometry);
+    const std::vector<TexturedHit> hits = TexturedHitsOf(scene, geometry);
     ASSERT_GT(hits.size(), 300u);
     for (const bool explicitly : {true, false}) {
       FrameBuffers frame = geometry;
