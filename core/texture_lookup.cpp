@@ -824,6 +824,7 @@ void UvLookup::KeepForPixels(std::size_t first, std::size_t last, std::size_t* c
   const TextureMesh& mesh = *mesh_;
   const std::array<int, 3>* triangles = mesh.triangles.data();
   const Vec2<double>* projected = projected_.data();
+  const int* charts = mesh.charts.data();
   const int n = int(mesh.positions.size());
   const double column0 = double(rect_[0]), columnLast = double(rect_[2] - 1);
   const double row0 = double(rect_[1]), rowLast = double(rect_[3] - 1);
@@ -854,11 +855,18 @@ void UvLookup::KeepForPixels(std::size_t first, std::size_t last, std::size_t* c
                      column) ||
         !FirstCentre(Min(pa.y, Min(pb.y, pc.y)), Max(pa.y, Max(pb.y, pc.y)), row0, rowLast, row))
       continue;
-    // Intact (its corners are usable, since they project) and facing the camera.
-    Vec3<double> cross;
-    if (!OneChartNotFlat(t, cross)) continue;
-    const Vec3<double> toward = orthographic ? back : eye - mesh.positions[std::size_t(t[0])];
-    if (!(glm::dot(cross, toward) > 0.0)) continue;
+    // Intact (its corners are usable, since they project) and facing the camera. An area
+    // negative by far more than the projection's rounding (some 1e-13 pixels at these
+    // coordinates, times the extent) is a face turned toward the camera and not flat, which
+    // the test in space would find; only its charts are left to test.
+    if (area < -1e-6 * extent * extent && extent > 1e-4) {
+      if (charts[t[1]] != charts[t[0]] || charts[t[2]] != charts[t[0]]) continue;
+    } else {
+      Vec3<double> cross;
+      if (!OneChartNotFlat(t, cross)) continue;
+      const Vec3<double> toward = orthographic ? back : eye - mesh.positions[std::size_t(t[0])];
+      if (!(glm::dot(cross, toward) > 0.0)) continue;
+    }
     const int across = int(column) - x0, down = int(row) - y0;
     block[index] = (down / kPixelBlock) * blockColumns + across / kPixelBlock;
     const int at = PlaceInBlock(across % kPixelBlock, down % kPixelBlock);
