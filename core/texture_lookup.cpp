@@ -20,18 +20,9 @@ constexpr std::size_t kBuildPieces = 32;
 // The rasterisation tests every pixel of a triangle's bounds, row by row, when they span fewer
 // columns than this: fewer operations than finding each row's span first.
 constexpr int kNarrowColumns = 8;
-// The pixels' lookup keeps its triangles' records in the order of their first pixels, by square
-// blocks of the pixels, each by square subblocks, each row by row: the order the CPU renderer
-// asks for them in, by its cells and subcells (core/cell_scene.h).
-constexpr int kPixelBlock = 32;
-constexpr int kPixelSubblock = 8;
-constexpr std::size_t kPixelsPerBlock = std::size_t(kPixelBlock) * kPixelBlock;
-// The place of pixel (x, y) of a block in that order.
-constexpr int PlaceInBlock(int x, int y) {
-  constexpr int across = kPixelBlock / kPixelSubblock;
-  return ((y / kPixelSubblock) * across + x / kPixelSubblock) * kPixelSubblock * kPixelSubblock +
-         (y % kPixelSubblock) * kPixelSubblock + x % kPixelSubblock;
-}
+constexpr int kPixelBlock = UvLookup::kPixelBlock;
+constexpr std::size_t kPixelsPerBlock = UvLookup::kPixelsPerBlock;
+constexpr int PlaceInBlock(int x, int y) { return UvLookup::PlaceInBlock(x, y); }
 // The walks of the pixels the rasterisation leaves: at most this many steps toward a hit point.
 constexpr int kWalkSteps = 64;
 // Triangles at most each way round a vertex when the walk looks about where it stopped.
@@ -44,7 +35,7 @@ constexpr std::size_t kFewPoints = 64;
 
 // Face normals within 60° of the query's, vertex normals within about 73°: the guards that keep
 // the far side of a thin sheet from lending its coordinates.
-constexpr double kTriangleAgreement = 0.5;
+constexpr double kTriangleAgreement = UvLookup::kTriangleAgreement;
 constexpr double kVertexAgreement = 0.3;
 
 // Four floats in one register, GCC's and Clang's vector extension: the arithmetic is lane by lane,
@@ -775,16 +766,6 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
   std::copy(asked, asked + 4, request_);
 }
 
-inline std::size_t UvLookup::PixelBlocks::Index(int x, int y) const {
-  // From the origin: x, y are pixels asked for, at or beyond it.
-  const unsigned dx = unsigned(x - origin[0]), dy = unsigned(y - origin[1]);
-  const std::size_t block =
-      std::size_t(dy / kPixelBlock - unsigned(first[1])) * std::size_t(across) +
-      std::size_t(dx / kPixelBlock - unsigned(first[0]));
-  return block * kPixelsPerBlock +
-         std::size_t(PlaceInBlock(int(dx % kPixelBlock), int(dy % kPixelBlock)));
-}
-
 namespace {
 
 // Along one axis, the first pixel centre of [first, last] at or beyond `least` (⌈least⌉, or
@@ -1001,26 +982,12 @@ bool UvLookup::AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit)
   return AtPixel(i, j, origin, direction, p, n, hit);
 }
 
-bool UvLookup::AtPixel(int i, int j, const Vec3<double>& origin, const Vec3<double>& direction,
-                       Vec3<double> p, Vec3<double> n, UvHit& hit) const {
-  if (i < request_[0] || i >= request_[2] || j < request_[1] || j >= request_[3]) return false;
+bool UvLookup::AtPixelAround(int i, int j, const Vec3<double>& origin,
+                             const Vec3<double>& direction, const Vec3<double>& p,
+                             const Vec3<double>& n, int own, UvHit& hit) const {
   auto facing = [&](int t) {
     return glm::dot(triangles_[std::size_t(t)].normal, n) > kTriangleAgreement;
   };
-  // A pixel beyond the triangles' pixels has none of its own, but may have some about it.
-  const bool within = i >= rect_[0] && i < rect_[2] && j >= rect_[1] && j < rect_[3];
-  const PixelHit ownHit = within ? pixelHits_[pixelBlocks_.Index(i, j)] : PixelHit{0.0, -1};
-  const int own = ownHit.triangle;
-  if (own >= 0 && facing(own)) {
-    const Triangle& tri = triangles_[std::size_t(own)];
-    const Vec3<double> q = origin + ownHit.depth * direction;
-    const Vec3<double> ap = q - tri.a, d = q - p;
-    if (glm::dot(d, d) < pixelNear_ * pixelNear_) {
-      const double ly = glm::dot(ap, tri.g1), lz = glm::dot(ap, tri.g2);
-      FromTriangle(own, {1.0 - ly - lz, ly, lz}, hit);
-      return true;
-    }
-  }
   // The triangles of the pixels about it: the nearest point of each that faces n.
   constexpr int kAround = 2;
   int seen[(2 * kAround + 1) * (2 * kAround + 1)];
@@ -1415,18 +1382,6 @@ double UvLookup::ClosestOn(const int* v, const Vec3<double>& p, Vec3<double>& w)
 
 void UvLookup::FromTriangle(int t, Vec3<double> w, UvHit& hit) const {
   FromRecord(triangles_[std::size_t(t)], triangleUvs_[std::size_t(t)], w, hit);
-}
-
-void UvLookup::FromRecord(const Triangle& tri, const TriangleUv& c, const Vec3<double>& w,
-                          UvHit& hit) {
-  hit.found = true;
-  hit.source = UvSource::Triangle;
-  hit.chart = c.chart;
-  const Vec2<double> uv = c.ua + w.y * c.db + w.z * c.dc;
-  hit.uv = {WrapU(uv.x, c.period), uv.y};
-  // The linear function with values 0, d1, d2 at a, b, c has gradient d1 g1 + d2 g2.
-  hit.dUdP = c.db.x * tri.g1 + c.dc.x * tri.g2;
-  hit.dVdP = c.db.y * tri.g1 + c.dc.y * tri.g2;
 }
 
 UvHit UvLookup::FromSamples(Vec3<double> p, Vec3<double> n) const {

@@ -111,8 +111,26 @@ class UvLookup {
   bool AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit) const;
   // The same, given the pixel's ray as PixelRays::Unnormalised gives it for the camera of the
   // build (which the other works out itself).
+  // Inline: the pixel's own triangle settles nearly every pixel, so that the pass's work at a
+  // pixel stays in one function.
   bool AtPixel(int i, int j, const Vec3<double>& origin, const Vec3<double>& direction,
-               Vec3<double> p, Vec3<double> n, UvHit& hit) const;
+               const Vec3<double>& p, const Vec3<double>& n, UvHit& hit) const;
+
+  // How BuildForPixels keeps its pixels' records: in the order of their first pixels, by square
+  // blocks of the pixels, each by square subblocks, each row by row, the order the CPU renderer
+  // asks for them in, by its cells and subcells (core/cell_scene.h).
+  static constexpr int kPixelBlock = 32;
+  static constexpr int kPixelSubblock = 8;
+  static constexpr std::size_t kPixelsPerBlock = std::size_t(kPixelBlock) * kPixelBlock;
+  // The place of pixel (x, y) of a block in that order.
+  static constexpr int PlaceInBlock(int x, int y) {
+    constexpr int across = kPixelBlock / kPixelSubblock;
+    return ((y / kPixelSubblock) * across + x / kPixelSubblock) * kPixelSubblock * kPixelSubblock +
+           (y % kPixelSubblock) * kPixelSubblock + x % kPixelSubblock;
+  }
+  // Face normals within 60° of the query's: the guard that keeps the far side of a thin sheet
+  // from lending its coordinates.
+  static constexpr double kTriangleAgreement = 0.5;
 
  private:
   // What the exact bound reads of a triangle; what only the answer reads is in TriangleUv.
@@ -315,7 +333,19 @@ class UvLookup {
   double ClosestOn(const int* v, const Vec3<double>& p, Vec3<double>& w) const;
   // FromTriangle's answer from a triangle's records.
   static void FromRecord(const Triangle& tri, const TriangleUv& uv, const Vec3<double>& barycentric,
-                         UvHit& hit);
+                         UvHit& hit) {
+    hit.found = true;
+    hit.source = UvSource::Triangle;
+    hit.chart = uv.chart;
+    const Vec2<double> at = uv.ua + barycentric.y * uv.db + barycentric.z * uv.dc;
+    hit.uv = {WrapU(at.x, uv.period), at.y};
+    // The linear function with values 0, d1, d2 at a, b, c has gradient d1 g1 + d2 g2.
+    hit.dUdP = uv.db.x * tri.g1 + uv.dc.x * tri.g2;
+    hit.dVdP = uv.db.y * tri.g1 + uv.dc.y * tri.g2;
+  }
+  // AtPixel beyond the pixel's own triangle (`own`, or −1): the triangles about it, then a walk.
+  bool AtPixelAround(int i, int j, const Vec3<double>& origin, const Vec3<double>& direction,
+                     const Vec3<double>& p, const Vec3<double>& n, int own, UvHit& hit) const;
 
   // BuildForPixels: per pixel of the rectangle (a PixelHit, where pixelBlocks_ says), the
   // triangle its ray meets first, or −1, and the ray's parameter there along CameraDirection
@@ -336,7 +366,15 @@ class UvLookup {
   struct PixelBlocks {
     int origin[2] = {0, 0}, first[2] = {0, 0};
     int across = 0;
-    std::size_t Index(int x, int y) const;
+    std::size_t Index(int x, int y) const {
+      // From the origin: x, y are pixels asked for, at or beyond it.
+      const unsigned dx = unsigned(x - origin[0]), dy = unsigned(y - origin[1]);
+      const std::size_t block =
+          std::size_t(dy / kPixelBlock - unsigned(first[1])) * std::size_t(across) +
+          std::size_t(dx / kPixelBlock - unsigned(first[0]));
+      return block * kPixelsPerBlock +
+             std::size_t(PlaceInBlock(int(dx % kPixelBlock), int(dy % kPixelBlock)));
+    }
   };
   PixelBlocks pixelBlocks_;
   std::vector<PixelHit> pixelHits_;
@@ -415,5 +453,27 @@ class UvLookup {
   static bool MeetsPlane(const Triangle& tri, const Vec3<double>& origin,
                          const Vec3<double>& direction, Vec3<double>& l, double& s);
 };
+
+inline bool UvLookup::AtPixel(int i, int j, const Vec3<double>& origin,
+                              const Vec3<double>& direction, const Vec3<double>& p,
+                              const Vec3<double>& n, UvHit& hit) const {
+  if (i < request_[0] || i >= request_[2] || j < request_[1] || j >= request_[3]) return false;
+  // A pixel beyond the triangles' pixels has none of its own, but may have some about it.
+  const bool within = i >= rect_[0] && i < rect_[2] && j >= rect_[1] && j < rect_[3];
+  const PixelHit own = within ? pixelHits_[pixelBlocks_.Index(i, j)] : PixelHit{0.0, -1};
+  if (own.triangle >= 0) {
+    const Triangle& tri = triangles_[std::size_t(own.triangle)];
+    if (glm::dot(tri.normal, n) > kTriangleAgreement) {
+      const Vec3<double> q = origin + own.depth * direction;
+      const Vec3<double> ap = q - tri.a, d = q - p;
+      if (glm::dot(d, d) < pixelNear_ * pixelNear_) {
+        const double ly = glm::dot(ap, tri.g1), lz = glm::dot(ap, tri.g2);
+        FromRecord(tri, triangleUvs_[std::size_t(own.triangle)], {1.0 - ly - lz, ly, lz}, hit);
+        return true;
+      }
+    }
+  }
+  return AtPixelAround(i, j, origin, direction, p, n, own.triangle, hit);
+}
 
 }  // namespace fm
