@@ -614,10 +614,11 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
                               int y0, int x1, int y1, const ParallelFor& parallel) {
   mesh_ = &mesh;
   camera_ = camera;
-  rect_[0] = x0;
-  rect_[1] = y0;
-  rect_[2] = std::max(x0, x1);
-  rect_[3] = std::max(y0, y1);
+  // Pixels have no negative column or row: the rectangle starts at 0 at least.
+  rect_[0] = std::max(x0, 0);
+  rect_[1] = std::max(y0, 0);
+  rect_[2] = std::max(rect_[0], x1);
+  rect_[3] = std::max(rect_[1], y1);
   std::fill(request_, request_ + 4, 0);  // until the build is done, no pixel is asked for
   // The records are not cleared: they are resized to the kept triangles and written over, so
   // that a rebuild touches only what it writes.
@@ -747,6 +748,7 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
   // Storage kept from an earlier build is not cleared here (a resize fills only what it adds):
   // each band of Rasterise clears its own blocks.
   pixelHits_.resize(std::size_t(pixelBlocks_.across) * std::size_t(blockRows) * kPixelsPerBlock);
+  pixelBlocks_.Place(rect_[2] - asked[0], rect_[3] - asked[1]);
   Rasterise(parallel, blockRows);
   // For the pixels the rasterisation leaves, walks across the mesh: the triangles across each
   // edge, and each triangle's records as a walk first reaches it.
@@ -764,6 +766,21 @@ void UvLookup::BuildForPixels(const TextureMesh& mesh, const CameraView<double>&
     recordState_[t].store(kRecordNone, std::memory_order_relaxed);
   records_.resize(triangleCount);
   std::copy(asked, asked + 4, request_);
+}
+
+void UvLookup::PixelBlocks::Place(int columns, int rows) {
+  // PlaceInBlock(x, y) is x's part plus y's: ((y / s)·(b / s) + x / s)·s² + (y % s)·s + x % s,
+  // for blocks of b and subblocks of s pixels.
+  const std::ptrdiff_t perBlock = std::ptrdiff_t(kPixelsPerBlock);
+  column.assign(std::size_t(origin[0] + std::max(columns, 0)), 0);
+  row.assign(std::size_t(origin[1] + std::max(rows, 0)), 0);
+  for (int x = 0; x < columns; ++x)
+    column[std::size_t(origin[0] + x)] =
+        std::ptrdiff_t(x / kPixelBlock - first[0]) * perBlock + PlaceInBlock(x % kPixelBlock, 0);
+  for (int y = 0; y < rows; ++y)
+    row[std::size_t(origin[1] + y)] =
+        std::ptrdiff_t(y / kPixelBlock - first[1]) * across * perBlock +
+        PlaceInBlock(0, y % kPixelBlock);
 }
 
 namespace {
@@ -915,20 +932,31 @@ void UvLookup::Rasterise(const ParallelFor& parallel, int blockRows) {
               PixelHit{Infinity<double>(), -1});
     const int top = topOf(first);
     const int bottom = std::min(firstRow + int(last) * kPixelBlock, rect_[3]) - 1;
+    // What every triangle reads, in locals: the stores to the pixels' hits would otherwise make
+    // each triangle load them again.
+    const Vec3<double> right = camera_.right, up = camera_.up, forward = camera_.forward;
+    const Vec3<double> position = camera_.position;
+    const bool orthographic = camera_.orthographic;
+    const PixelTriangle* pixelTriangles = pixelTriangles_.data();
+    const Triangle* triangles = triangles_.data();
+    const int* kept = keptTriangles_.data();
+    PixelHit* hits = pixelHits_.data();
+    const std::ptrdiff_t* columnPlace = pixelBlocks_.column.data();
+    const std::ptrdiff_t* rowPlace = pixelBlocks_.row.data();
     const int items = bands > 1 ? bandStart_[std::size_t(band) + 1] : count;
     for (int item = bands > 1 ? bandStart_[std::size_t(band)] : 0; item < items; ++item) {
       const int t = bands > 1 ? bandTriangles_[std::size_t(item)] : item;
-      const CellRange& r = pixelTriangles_[std::size_t(t)].bounds;
+      const CellRange& r = pixelTriangles[t].bounds;
       const int j0 = std::max(r.lo[1], top), j1 = std::min(r.hi[1], bottom);
-      const Triangle& tri = triangles_[std::size_t(t)];
-      const PixelEdges& e = pixelTriangles_[std::size_t(t)].edges;
-      const int index = keptTriangles_[std::size_t(t)];  // equals go to the lower one in the mesh
+      const Triangle& tri = triangles[t];
+      const PixelEdges& e = pixelTriangles[t].edges;
+      const int index = kept[t];  // equals go to the lower one in the mesh
       // The ray's parameter at the plane, dot(a − origin, N) / dot(direction, N), from
       // the pixel's terms along the camera's axes: per row, then a product per pixel.
-      const double alongRight = glm::dot(camera_.right, tri.normal);
-      const double alongUp = glm::dot(camera_.up, tri.normal);
-      const double alongForward = glm::dot(camera_.forward, tri.normal);
-      const double toPlane = glm::dot(tri.a - camera_.position, tri.normal);
+      const double alongRight = glm::dot(right, tri.normal);
+      const double alongUp = glm::dot(up, tri.normal);
+      const double alongForward = glm::dot(forward, tri.normal);
+      const double toPlane = glm::dot(tri.a - position, tri.normal);
       const bool narrow = r.hi[0] - r.lo[0] < kNarrowColumns;
       // For a wide one, the edges' reciprocal slopes, which give each row's span.
       double inverse[3] = {0.0, 0.0, 0.0};
@@ -936,6 +964,7 @@ void UvLookup::Rasterise(const ParallelFor& parallel, int blockRows) {
         for (int k = 0; k < 3; ++k) inverse[k] = 1.0 / e.di[k];
       for (int j = j0; j <= j1; ++j) {
         const double rowTerm = rays_.DownScale(j) * alongUp;
+        const std::ptrdiff_t rowAt = rowPlace[j];
         // The row's span within a pixel of where the edges cross it, or its bounds for a
         // narrow triangle (the test below decides).
         double first = r.lo[0], last = r.hi[0];
@@ -949,12 +978,11 @@ void UvLookup::Rasterise(const ParallelFor& parallel, int blockRows) {
         }
         auto consider = [&](int i) {
           const double columnTerm = rays_.AcrossScale(i) * alongRight;
-          const double s = camera_.orthographic ? (toPlane - rowTerm - columnTerm) / alongForward
-                                                : toPlane / (alongForward + rowTerm + columnTerm);
+          const double s = orthographic ? (toPlane - rowTerm - columnTerm) / alongForward
+                                        : toPlane / (alongForward + rowTerm + columnTerm);
           if (!(s > 0.0) || !IsFinite(s)) return;
-          PixelHit& hit = pixelHits_[pixelBlocks_.Index(i, j)];
-          if (s < hit.depth ||
-              (s == hit.depth && keptTriangles_[std::size_t(hit.triangle)] > index)) {
+          PixelHit& hit = hits[rowAt + columnPlace[i]];
+          if (s < hit.depth || (s == hit.depth && kept[hit.triangle] > index)) {
             hit.depth = s;
             hit.triangle = t;
           }

@@ -87,8 +87,9 @@ class UvLookup {
   UvHit At(Vec3<double> p, Vec3<double> n) const;
 
   // For the pixels of one camera instead: indexes the intact triangles of `mesh` that face the
-  // camera by the pixels of [x0, x1) × [y0, y1) whose centres' rays meet them, each pixel keeping
-  // the first one along its ray (the lower index of equals). At is not to be used after this.
+  // camera by the pixels of [x0, x1) × [y0, y1) (columns and rows from 0: a negative x0 or y0
+  // counts as 0) whose centres' rays meet them, each pixel keeping the first one along its ray
+  // (the lower index of equals). At is not to be used after this.
   void BuildForPixels(const TextureMesh& mesh, const CameraView<double>& camera, int x0, int y0,
                       int x1, int y1, const ParallelFor& parallel = nullptr);
   void BuildForPixels(TextureMesh&&, const CameraView<double>&, int, int, int, int,
@@ -362,18 +363,16 @@ class UvLookup {
   };
   // Where pixel (x, y) of the rectangle keeps its PixelHit: by square blocks of pixels from
   // `origin` (the first pixel asked for), those from block `first` (across, down) on, `across` to
-  // a row of them, each block by PlaceInBlock.
+  // a row of them, each block by PlaceInBlock. That place is a column's part plus a row's, each
+  // worked out once per build (`column`, `row`, by the pixel's column and row in the frame).
   struct PixelBlocks {
     int origin[2] = {0, 0}, first[2] = {0, 0};
     int across = 0;
+    std::vector<std::ptrdiff_t> column, row;
+    // Fills `column` and `row` for `columns` × `rows` pixels from the origin.
+    void Place(int columns, int rows);
     std::size_t Index(int x, int y) const {
-      // From the origin: x, y are pixels asked for, at or beyond it.
-      const unsigned dx = unsigned(x - origin[0]), dy = unsigned(y - origin[1]);
-      const std::size_t block =
-          std::size_t(dy / kPixelBlock - unsigned(first[1])) * std::size_t(across) +
-          std::size_t(dx / kPixelBlock - unsigned(first[0]));
-      return block * kPixelsPerBlock +
-             std::size_t(PlaceInBlock(int(dx % kPixelBlock), int(dy % kPixelBlock)));
+      return std::size_t(column[std::size_t(x)] + row[std::size_t(y)]);
     }
   };
   PixelBlocks pixelBlocks_;
