@@ -1,9 +1,7 @@
 #include "core/mip_texture.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstddef>
-#include <cstdint>
 #include <utility>
 
 namespace fm {

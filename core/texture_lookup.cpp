@@ -20,9 +20,6 @@ constexpr std::size_t kBuildPieces = 32;
 // The rasterisation tests every pixel of a triangle's bounds, row by row, when they span fewer
 // columns than this: fewer operations than finding each row's span first.
 constexpr int kNarrowColumns = 8;
-constexpr int kPixelBlock = UvLookup::kPixelBlock;
-constexpr std::size_t kPixelsPerBlock = UvLookup::kPixelsPerBlock;
-constexpr int PlaceInBlock(int x, int y) { return UvLookup::PlaceInBlock(x, y); }
 // The walks of the pixels the rasterisation leaves: at most this many steps toward a hit point.
 constexpr int kWalkSteps = 64;
 // Triangles at most each way round a vertex when the walk looks about where it stopped.
@@ -33,9 +30,8 @@ constexpr unsigned char kRecordNone = 0, kRecordMaking = 1, kRecordIntact = 2, k
 // Point queries up to this many are each tested against the triangles the marks leave.
 constexpr std::size_t kFewPoints = 64;
 
-// Face normals within 60° of the query's, vertex normals within about 73°: the guards that keep
-// the far side of a thin sheet from lending its coordinates.
-constexpr double kTriangleAgreement = UvLookup::kTriangleAgreement;
+// Vertex normals within about 73° of the query's (face normals within 60°, kTriangleAgreement):
+// the guards that keep the far side of a thin sheet from lending its coordinates.
 constexpr double kVertexAgreement = 0.3;
 
 // Four floats in one register, GCC's and Clang's vector extension: the arithmetic is lane by lane,
