@@ -906,6 +906,22 @@ TEST(UvLookup, ParallelPixelBuildAnswersAsASerialOne) {
   EXPECT_GT(ExpectSamePixelAnswers({&serial, &parallel}, camera), 900);
 }
 
+TEST(UvLookup, PixelRectangleBeforeTheFirstColumnStartsAtIt) {
+  // Pixels have no negative column or row: a rectangle from (−5, −3) is the one from (0, 0),
+  // answering the same pixels with the same bits, and none before them.
+  const TextureMesh mesh = IcoSphere();
+  const CameraView<double> camera = SphereCameras(64, 48)[0];
+  UvLookup fromZero, fromBefore;
+  fromZero.BuildForPixels(mesh, camera, 0, 0, 64, 48);
+  fromBefore.BuildForPixels(mesh, camera, -5, -3, 64, 48);
+  EXPECT_GT(ExpectSamePixelAnswers({&fromZero, &fromBefore}, camera), 900);
+  Vec3<double> p;
+  ASSERT_TRUE(OnSphere(CameraRay(camera, 32, 24), 1.0, p));
+  UvHit hit;
+  EXPECT_FALSE(fromBefore.AtPixel(-1, 24, p, glm::normalize(p), hit));
+  EXPECT_FALSE(fromBefore.AtPixel(32, -1, p, glm::normalize(p), hit));
+}
+
 TEST(UvLookup, LookupBuiltAgainAnswersAsAFreshOne) {
   // A lookup keeps its storage from one build to the next (the texture pass reuses them frame
   // after frame): whatever it was built for before, it answers as one built only now.
