@@ -10,7 +10,8 @@ MipTexture::MipTexture(int width, int height, std::vector<float> rgb) {
   if (width <= 0 || height <= 0 ||
       rgb.size() != 3 * std::size_t(width) * std::size_t(height))
     return;
-  Level first{width, height, std::vector<float>(4 * std::size_t(width) * std::size_t(height))};
+  Level first{width, height, std::vector<float>(4 * std::size_t(width) * std::size_t(height)),
+              double(width), double(height)};
   for (std::size_t k = 0; k < rgb.size() / 3; ++k)
     for (int c = 0; c < 3; ++c) first.rgba[4 * k + std::size_t(c)] = rgb[3 * k + std::size_t(c)];
   levels_.push_back(std::move(first));
@@ -19,6 +20,8 @@ MipTexture::MipTexture(int width, int height, std::vector<float> rgb) {
     Level up;
     up.width = (below.width + 1) / 2;
     up.height = (below.height + 1) / 2;
+    up.across = up.width;
+    up.down = up.height;
     up.rgba.resize(4 * std::size_t(up.width) * std::size_t(up.height));
     for (int y = 0; y < up.height; ++y)
       for (int x = 0; x < up.width; ++x) {

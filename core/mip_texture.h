@@ -50,6 +50,9 @@ class MipTexture {
   struct Level {
     int width = 0, height = 0;
     std::vector<float> rgba;  // 4 per texel, row by row: r, g, b and 0
+    // width and height as doubles, for Sample's arithmetic: converting them at every sample
+    // costs more than the conversion's one instruction (it waits on the register it writes).
+    double across = 0.0, down = 0.0;
   };
 
   std::vector<Level> levels_;
@@ -72,8 +75,8 @@ struct Span {
   double weight;
 };
 
-inline Span SpanOf(double c, int size, TextureWrap wrap) {
-  const double x = c * size - 0.5;  // in [−½, size − ½]: ⌊x⌋ is x truncated, less 1 below 0
+inline Span SpanOf(double c, int size, double sizeAsDouble, TextureWrap wrap) {
+  const double x = c * sizeAsDouble - 0.5;  // in [−½, size − ½]: ⌊x⌋ is x truncated, less 1 below 0
   const int truncated = int(x);
   const int lower = double(truncated) > x ? truncated - 1 : truncated;
   int first = lower, second = first + 1;  // first ≥ −1, second ≤ size
@@ -114,15 +117,15 @@ inline void Log2Parts(double x, int& level, double& fraction) {
 }
 
 // Bilinear at (s, t), both already wrapped into [0, 1], on a level of width × height texels
-// (4 channels each, row by row).
-inline Rgba Bilinear(int width, int height, const float* rgba, double s, double t,
-                     TextureWrap sWrap, TextureWrap tWrap) {
-  const Span x = SpanOf(s, width, sWrap), y = SpanOf(t, height, tWrap);
+// (4 channels each, row by row; `across` and `down` the same sizes as doubles).
+inline Rgba Bilinear(int width, int height, double across, double down, const float* rgba, double s,
+                     double t, TextureWrap sWrap, TextureWrap tWrap) {
+  const Span x = SpanOf(s, width, across, sWrap), y = SpanOf(t, height, down, tWrap);
   const std::size_t row = 4 * std::size_t(width);
   const float* rows[2] = {rgba + std::size_t(y.first) * row, rgba + std::size_t(y.second) * row};
-  const float across = float(x.weight);
-  const Rgba top = Lerp(Load(rows[0] + 4 * x.first), Load(rows[0] + 4 * x.second), across);
-  const Rgba bottom = Lerp(Load(rows[1] + 4 * x.first), Load(rows[1] + 4 * x.second), across);
+  const float weight = float(x.weight);
+  const Rgba top = Lerp(Load(rows[0] + 4 * x.first), Load(rows[0] + 4 * x.second), weight);
+  const Rgba bottom = Lerp(Load(rows[1] + 4 * x.first), Load(rows[1] + 4 * x.second), weight);
   return Lerp(top, bottom, float(y.weight));
 }
 
@@ -133,12 +136,13 @@ inline Vec3<double> MipTexture::Sample(double s, double t, double dsdx, double d
   if (levels_.empty() || !IsFinite(s) || !IsFinite(t)) return Vec3<double>(0.0);
   // Bilinear reads s and t wrapped into [0, 1], the same on every level.
   const double sw = mip_detail::Wrapped(s, sWrap), tw = mip_detail::Wrapped(t, tWrap);
-  const double rho = Max(Max(std::fabs(dsdx), std::fabs(dsdy)) * levels_[0].width,
-                         Max(std::fabs(dtdx), std::fabs(dtdy)) * levels_[0].height);
+  const double rho = Max(Max(std::fabs(dsdx), std::fabs(dsdy)) * levels_[0].across,
+                         Max(std::fabs(dtdx), std::fabs(dtdy)) * levels_[0].down);
   const int last = int(levels_.size()) - 1;
   auto bilinear = [&](int level) {
     const Level& l = levels_[std::size_t(level)];
-    return mip_detail::Bilinear(l.width, l.height, l.rgba.data(), sw, tw, sWrap, tWrap);
+    return mip_detail::Bilinear(l.width, l.height, l.across, l.down, l.rgba.data(), sw, tw, sWrap,
+                                tWrap);
   };
   mip_detail::Rgba colour;
   if (!(rho > 1.0) || !IsFinite(rho)) {
