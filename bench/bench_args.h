@@ -2,6 +2,8 @@
 // What the benchmark programs share: reading their command lines, and the median time of a run.
 #include <algorithm>
 #include <chrono>
+#include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -82,7 +84,6 @@ inline Flag Switch(std::string name, bool& to, bool value = true) {
           }};
 }
 
-// Runs `run` once to warm up, then `repeat` times; the median wall time in milliseconds.
 // The wall-clock time of one run, in milliseconds.
 template <class Run> double ElapsedMs(const Run& run) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -90,6 +91,7 @@ template <class Run> double ElapsedMs(const Run& run) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Runs `run` once to warm up, then `repeat` times; the median wall time in milliseconds.
 template <class Run> double MedianMs(int repeat, const Run& run) {
   std::vector<double> ms;
   for (int r = 0; r <= repeat; ++r) {
@@ -98,6 +100,18 @@ template <class Run> double MedianMs(int repeat, const Run& run) {
   }
   std::sort(ms.begin(), ms.end());
   return ms[ms.size() / 2];
+}
+
+// FNV-1a over `size` bytes from `data`, going on from `hash`: equal hashes of two builds' outputs
+// say they are the same bits.
+inline std::uint64_t Fnv1a(const void* data, std::size_t size,
+                           std::uint64_t hash = 1469598103934665603ull) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t k = 0; k < size; ++k) {
+    hash ^= bytes[k];
+    hash *= 1099511628211ull;
+  }
+  return hash;
 }
 
 }  // namespace fm::bench

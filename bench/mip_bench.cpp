@@ -75,12 +75,7 @@ int main(int argc, char** argv) {
     });
     best = std::min(best, ms);
   }
-  std::uint64_t hash = 1469598103934665603ull;  // FNV-1a over the colours' bytes
-  const auto* bytes = reinterpret_cast<const unsigned char*>(colours.data());
-  for (std::size_t k = 0; k < colours.size() * sizeof(colours[0]); ++k) {
-    hash ^= bytes[k];
-    hash *= 1099511628211ull;
-  }
+  const std::uint64_t hash = fm::bench::Fnv1a(colours.data(), colours.size() * sizeof(colours[0]));
   std::printf("MipTexture::Sample, %dx%d, %d samples, best of %d: %.1f ns a sample\n", width,
               height, samples, repeat, 1e6 * best / double(samples));
   std::printf("  hash of the colours  %016llx\n", (unsigned long long)hash);

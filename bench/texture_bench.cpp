@@ -52,15 +52,8 @@ using fm::bench::MedianMs;
 
 // FNV-1a over the bytes of the buffers.
 std::uint64_t Hash(const std::vector<float>& a, const std::vector<float>& b) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const std::vector<float>* v : {&a, &b}) {
-    const auto* bytes = reinterpret_cast<const unsigned char*>(v->data());
-    for (std::size_t k = 0; k < v->size() * sizeof(float); ++k) {
-      h ^= bytes[k];
-      h *= 1099511628211ull;
-    }
-  }
-  return h;
+  return fm::bench::Fnv1a(b.data(), b.size() * sizeof(float),
+                          fm::bench::Fnv1a(a.data(), a.size() * sizeof(float)));
 }
 
 }  // namespace
