@@ -415,8 +415,7 @@ bool UvLookup::Intact(int index, Vec3<double>& cross) const {
 
 bool UvLookup::OneChartNotFlat(const std::array<int, 3>& t, Vec3<double>& cross) const {
   const TextureMesh& mesh = *mesh_;
-  if (mesh.charts[t[1]] != mesh.charts[t[0]] || mesh.charts[t[2]] != mesh.charts[t[0]])
-    return false;
+  if (!OneChart(t)) return false;
   const Vec3<double> a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
   cross = glm::cross(b - a, c - a);
   const double n2 = glm::dot(cross, cross);
@@ -818,7 +817,6 @@ void UvLookup::KeepForPixels(std::size_t first, std::size_t last, std::size_t* c
   const TextureMesh& mesh = *mesh_;
   const std::array<int, 3>* triangles = mesh.triangles.data();
   const Vec2<double>* projected = projected_.data();
-  const int* charts = mesh.charts.data();
   const int n = int(mesh.positions.size());
   const double column0 = double(rect_[0]), columnLast = double(rect_[2] - 1);
   const double row0 = double(rect_[1]), rowLast = double(rect_[3] - 1);
@@ -854,7 +852,7 @@ void UvLookup::KeepForPixels(std::size_t first, std::size_t last, std::size_t* c
     // coordinates, times the extent) is a face turned toward the camera and not flat, which
     // the test in space would find; only its charts are left to test.
     if (area < -1e-6 * extent * extent && extent > 1e-4) {
-      if (charts[t[1]] != charts[t[0]] || charts[t[2]] != charts[t[0]]) continue;
+      if (!OneChart(t)) continue;
     } else {
       Vec3<double> cross;
       if (!OneChartNotFlat(t, cross)) continue;

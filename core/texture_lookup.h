@@ -117,6 +117,7 @@ class UvLookup {
   bool AtPixel(int i, int j, const Vec3<double>& origin, const Vec3<double>& direction,
                const Vec3<double>& p, const Vec3<double>& n, UvHit& hit) const;
 
+ private:
   // How BuildForPixels keeps its pixels' records: in the order of their first pixels, by square
   // blocks of the pixels, each by square subblocks, each row by row, the order the CPU renderer
   // asks for them in, by its cells and subcells (core/cell_scene.h).
@@ -133,7 +134,6 @@ class UvLookup {
   // from lending its coordinates.
   static constexpr double kTriangleAgreement = 0.5;
 
- private:
   // What the exact bound reads of a triangle; what only the answer reads is in TriangleUv.
   struct Triangle {
     Vec3<double> a;       // the first vertex
@@ -234,6 +234,12 @@ class UvLookup {
   // Whether mesh triangle `index` is intact (usable corners of one chart, not degenerate), and
   // then (b − a) × (c − a).
   bool Intact(int index, Vec3<double>& cross) const;
+  // Whether the corners of triangle t (known to be vertices of the mesh) share a chart.
+  bool OneChart(const std::array<int, 3>& t) const {
+    const std::vector<int>& charts = mesh_->charts;
+    return charts[std::size_t(t[1])] == charts[std::size_t(t[0])] &&
+           charts[std::size_t(t[2])] == charts[std::size_t(t[0])];
+  }
   // Intact's test of a triangle whose corners are known to be usable.
   bool OneChartNotFlat(const std::array<int, 3>& t, Vec3<double>& cross) const;
   // The records of the triangles in keptTriangles_ (Triangle with its heights, TriangleUv,

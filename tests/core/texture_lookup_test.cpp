@@ -908,18 +908,24 @@ TEST(UvLookup, ParallelPixelBuildAnswersAsASerialOne) {
 
 TEST(UvLookup, PixelRectangleBeforeTheFirstColumnStartsAtIt) {
   // Pixels have no negative column or row: a rectangle from (−5, −3) is the one from (0, 0),
-  // answering the same pixels with the same bits, and none before them.
+  // answering the same pixels with the same bits, and none before them. The camera is close
+  // enough for the sphere to fill the frame, so that the pixels left of column 0 and above row 0
+  // would have triangles of their own if the rectangle held them.
   const TextureMesh mesh = IcoSphere();
-  const CameraView<double> camera = SphereCameras(64, 48)[0];
+  const CameraView<double> camera =
+      MakeCamera({0.2, -1.4, 0.1}, {0.0, 0.0, 0.0}, kUp, false, 60.0, 0.0, 64, 48);
   UvLookup fromZero, fromBefore;
   fromZero.BuildForPixels(mesh, camera, 0, 0, 64, 48);
   fromBefore.BuildForPixels(mesh, camera, -5, -3, 64, 48);
-  EXPECT_GT(ExpectSamePixelAnswers({&fromZero, &fromBefore}, camera), 900);
-  Vec3<double> p;
-  ASSERT_TRUE(OnSphere(CameraRay(camera, 32, 24), 1.0, p));
-  UvHit hit;
-  EXPECT_FALSE(fromBefore.AtPixel(-1, 24, p, glm::normalize(p), hit));
-  EXPECT_FALSE(fromBefore.AtPixel(32, -1, p, glm::normalize(p), hit));
+  EXPECT_GT(ExpectSamePixelAnswers({&fromZero, &fromBefore}, camera), 2500);
+  for (const auto [i, j, answered] :
+       {std::array<int, 3>{0, 24, 1}, {-1, 24, 0}, {32, 0, 1}, {32, -1, 0}}) {
+    Vec3<double> p;
+    ASSERT_TRUE(OnSphere(CameraRay(camera, i, j), 1.0, p)) << i << ", " << j;
+    UvHit hit;
+    EXPECT_EQ(fromBefore.AtPixel(i, j, p, glm::normalize(p), hit), answered != 0)
+        << i << ", " << j;
+  }
 }
 
 TEST(UvLookup, LookupBuiltAgainAnswersAsAFreshOne) {
