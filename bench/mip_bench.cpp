@@ -1,15 +1,15 @@
 // What one trilinear read costs: MipTexture::Sample on a 512×256 texture (the size of the clips'
-// gradient checker) at a fixed set of coordinates and footprints, as the texture pass asks for
-// them: coordinates over three repeats across and two down, footprints from a quarter of a texel
-// to 16 texels (log-uniform), every fourth one clamped down. Prints the best time a sample over
-// the runs and a hash of the colours (equal hashes: the same bits).
+// gradient checker) at a fixed set of random coordinates and footprints of the kinds the texture
+// pass asks for: coordinates over three repeats across and two down, footprints from a quarter of
+// a texel to 16 texels (log-uniform), every fourth one clamped down. Being random, its reads miss
+// the cache more than a frame's, whose neighbouring pixels read neighbouring texels. Prints the
+// best time a sample over the runs and a hash of the colours (equal hashes: the same bits).
+//
 // Usage: mip_bench [--samples N] [--repeat N]
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <vector>
 
 #include "bench/bench_args.h"

@@ -10,19 +10,13 @@ MipTexture::MipTexture(int width, int height, std::vector<float> rgb) {
   if (width <= 0 || height <= 0 ||
       rgb.size() != 3 * std::size_t(width) * std::size_t(height))
     return;
-  Level first{width, height, std::vector<float>(4 * std::size_t(width) * std::size_t(height)),
-              double(width), double(height)};
+  Level first = Level::Sized(width, height);
   for (std::size_t k = 0; k < rgb.size() / 3; ++k)
     for (int c = 0; c < 3; ++c) first.rgba[4 * k + std::size_t(c)] = rgb[3 * k + std::size_t(c)];
   levels_.push_back(std::move(first));
   while (levels_.back().width > 1 || levels_.back().height > 1) {
     const Level& below = levels_.back();
-    Level up;
-    up.width = (below.width + 1) / 2;
-    up.height = (below.height + 1) / 2;
-    up.across = up.width;
-    up.down = up.height;
-    up.rgba.resize(4 * std::size_t(up.width) * std::size_t(up.height));
+    Level up = Level::Sized((below.width + 1) / 2, (below.height + 1) / 2);
     for (int y = 0; y < up.height; ++y)
       for (int x = 0; x < up.width; ++x) {
         const int x0 = 2 * x, x1 = std::min(2 * x + 1, below.width - 1);

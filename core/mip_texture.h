@@ -48,6 +48,11 @@ class MipTexture {
 
  private:
   struct Level {
+    // A level of width × height texels, not yet filled.
+    static Level Sized(int width, int height) {
+      return {width, height, std::vector<float>(4 * std::size_t(width) * std::size_t(height)),
+              double(width), double(height)};
+    }
     int width = 0, height = 0;
     std::vector<float> rgba;  // 4 per texel, row by row: r, g, b and 0
     // width and height as doubles, for Sample's arithmetic: converting them at every sample

@@ -839,7 +839,9 @@ void UvLookup::KeepForPixels(std::size_t first, std::size_t last, std::size_t* c
     if (!(area != 0.0) || !IsFinite(area)) continue;
     const double extent = std::fabs(pb.x - pa.x) + std::fabs(pb.y - pa.y) + std::fabs(pc.x - pa.x) +
                           std::fabs(pc.y - pa.y);
-    if (area > 1e-6 * extent * extent) continue;
+    // Far more than the projection's rounding, either way.
+    const double decided = 1e-6 * extent * extent;
+    if (area > decided) continue;
     // A pixel centre of the rectangle within its bounds, across and down (CentresWithin's test,
     // without the range it goes on to find).
     double column, row;
@@ -851,7 +853,7 @@ void UvLookup::KeepForPixels(std::size_t first, std::size_t last, std::size_t* c
     // negative by far more than the projection's rounding (some 1e-13 pixels at these
     // coordinates, times the extent) is a face turned toward the camera and not flat, which
     // the test in space would find; only its charts are left to test.
-    if (area < -1e-6 * extent * extent && extent > 1e-4) {
+    if (area < -decided && extent > 1e-4) {
       if (!OneChart(t)) continue;
     } else {
       Vec3<double> cross;
