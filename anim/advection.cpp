@@ -27,6 +27,9 @@ void ValidateSettings(const AdvectionSettings& s) {
     fail("mergeRatio must lie in (0, 1), got " + std::to_string(s.mergeRatio));
   if (!(1.0 < s.splitRatio && IsFinite(s.splitRatio)))
     fail("splitRatio must be finite and above 1, got " + std::to_string(s.splitRatio));
+  if (!(s.mergeRatio <= s.seedMergeRatio && s.seedMergeRatio < 0.5 * s.splitRatio))
+    fail("seedMergeRatio must lie in [mergeRatio, splitRatio / 2), got " +
+         std::to_string(s.seedMergeRatio));
   if (!(s.splitRatio < s.tearRatio && IsFinite(s.tearRatio)))
     fail("tearRatio must be finite and above splitRatio, got " + std::to_string(s.tearRatio));
   if (!(s.maxGrowth >= 1.0))
@@ -1178,9 +1181,11 @@ Advection::Advection(const AdvectionFrame& first, const ChartSpec& spec,
   };
   ResetAttributes();
   twins_ = HalfEdgeTwins(samples_.triangles);
-  // To a fixed point, so that the first frame that does not move anything changes nothing.
-  for (int round = 0; round < 16 && MaintainMesh(first, 64); ++round) {
-  }
+  // To a fixed point with the seeding's merges, then with Step's, so that the first frame that
+  // does not move anything changes nothing.
+  for (const double mergeRatio : {settings.seedMergeRatio, settings.mergeRatio})
+    for (int round = 0; round < 16 && MaintainMesh(first, 64, mergeRatio); ++round) {
+    }
   // Every sample is still where it was seeded or a projected midpoint: give each its own chart
   // coordinates rather than averages.
   ResetAttributes();
@@ -1188,12 +1193,14 @@ Advection::Advection(const AdvectionFrame& first, const ChartSpec& spec,
   sampleLimit_ = size_t(Min(settings.maxGrowth * double(samples_.positions.size()), 1e18));
 }
 
-bool Advection::MaintainMesh(const AdvectionFrame& frame, int passes) {
+bool Advection::MaintainMesh(const AdvectionFrame& frame, int passes, double mergeRatio) {
   const EditBufferRefs buffers{buffers_.dead,           buffers_.dirtyMark, buffers_.used,
                                buffers_.dirty,          buffers_.newIndex,  buffers_.newTriangle,
                                buffers_.spareTriangles, buffers_.spareTwins};
   const size_t limit = sampleLimit_ > 0 ? sampleLimit_ : std::numeric_limits<size_t>::max();
-  MeshEditor editor(samples_, twins_, buffers, frame, settings_, Tolerance(frame, seedSize_), limit,
+  AdvectionSettings settings = settings_;
+  settings.mergeRatio = mergeRatio;
+  MeshEditor editor(samples_, twins_, buffers, frame, settings, Tolerance(frame, seedSize_), limit,
                     hasLoose_);
   const bool changed = editor.Run(passes);
   hasLoose_ = editor.HasLoose();
@@ -1263,7 +1270,7 @@ void Advection::MoveSamples(const AdvectionFrame& next) {
 void Advection::Step(const AdvectionFrame& next) {
   ValidateFrame(next);
   MoveSamples(next);
-  MaintainMesh(next, 8);
+  MaintainMesh(next, 8, settings_.mergeRatio);
   previous_ = next;
   ++frames_;
 }

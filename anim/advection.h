@@ -78,6 +78,11 @@ struct AdvectionSettings {
   double spacing = 0.05;    // seeding grid spacing, local units
   double splitRatio = 2.0;  // an edge longer than splitRatio · spacing is split at its midpoint
   double mergeRatio = 0.3;  // an edge shorter than mergeRatio · spacing is collapsed
+  // While seeding, edges shorter than seedMergeRatio · spacing are collapsed: marching tetrahedra
+  // leaves edges from a tenth of the spacing up, and the mesh they make has twice the vertices of
+  // one whose edges are about the spacing. From mergeRatio up to half of splitRatio, so that a
+  // split's halves are never merged again.
+  double seedMergeRatio = 0.5;
   // An edge longer than tearRatio · spacing, or whose midpoint does not project back onto the
   // surface near the edge, tears: its triangles leave the mesh, their samples stay.
   double tearRatio = 6.0;
@@ -114,8 +119,9 @@ class Advection {
   // splits the mesh into connected pieces and gives each piece its chart (chart index = piece
   // index; the charts differ only when spec.centerOnComponent, but texture coordinates are never
   // averaged between pieces either way), then edits the mesh as Step does until nothing changes,
-  // so that a frame that does not move the surface changes nothing. Coordinates and rest
-  // positions are those of the final positions. Throws ValueError for settings out of range or a
+  // merging below settings.seedMergeRatio · spacing first and then, so that a frame that does not
+  // move the surface changes nothing, below mergeRatio · spacing. Coordinates and rest positions
+  // are those of the final positions. Throws ValueError for settings out of range or a
   // surface with no vertex at that spacing.
   Advection(const AdvectionFrame& first, const ChartSpec& spec, const AdvectionSettings& settings);
 
@@ -150,8 +156,9 @@ class Advection {
   };
 
   void MoveSamples(const AdvectionFrame& next);
-  // Splits, tears, flips and merges, each for at most `passes` rounds; true if anything changed.
-  bool MaintainMesh(const AdvectionFrame& frame, int passes);
+  // Splits, tears, flips and merges (below mergeRatio · spacing), each for at most `passes`
+  // rounds; true if anything changed.
+  bool MaintainMesh(const AdvectionFrame& frame, int passes, double mergeRatio);
 
   AdvectionFrame previous_;
   AdvectionSettings settings_;

@@ -78,12 +78,19 @@ double MaxSurfaceDistance(const AdvectionFrame& f, const SampleSet& s) {
   return d;
 }
 
-double MaxEdge(const SampleSet& s) {
-  double m = 0.0;
+// The length of every edge of every triangle (an edge two triangles share, twice), shortest first.
+std::vector<double> EdgeLengths(const SampleSet& s) {
+  std::vector<double> lengths;
   for (const auto& t : s.triangles)
     for (int e = 0; e < 3; ++e)
-      m = std::max(m, glm::length(s.positions[t[e]] - s.positions[t[(e + 1) % 3]]));
-  return m;
+      lengths.push_back(glm::length(s.positions[t[e]] - s.positions[t[(e + 1) % 3]]));
+  std::sort(lengths.begin(), lengths.end());
+  return lengths;
+}
+
+double MaxEdge(const SampleSet& s) {
+  const std::vector<double> lengths = EdgeLengths(s);
+  return lengths.empty() ? 0.0 : lengths.back();
 }
 
 // Every undirected edge in exactly two triangles, once in each direction; returns V − E + F.
@@ -124,6 +131,35 @@ TEST(Advection, SeedsOnTheSurfaceWithChartCoordinates) {
   }
   EXPECT_EQ(ExpectClosedAndOriented(s), 2);  // one sphere-like piece
   EXPECT_LE(MaxEdge(s), 2.0 * 0.1);
+}
+
+TEST(Advection, SeededEdgesAreAboutTheSpacing) {
+  // Marching tetrahedra leaves edges from a tenth of the spacing up; the seeding merges those
+  // below seedMergeRatio · spacing, and with them half the vertices.
+  const AdvectionFrame f = Frame(Blob(), {});
+  const double spacing = 0.05;
+  const Advection even(f, SphericalChart(), Settings(spacing));
+  AdvectionSettings dense = Settings(spacing);
+  dense.seedMergeRatio = dense.mergeRatio;
+  const Advection raw(f, SphericalChart(), dense);
+  const std::vector<double> lengths = EdgeLengths(even.Samples());
+  ASSERT_GT(lengths.size(), 3000u);
+  const auto Quantile = [&](double q) {
+    return lengths[std::size_t(q * double(lengths.size() - 1))];
+  };
+  EXPECT_GT(Quantile(0.5), 0.9 * spacing);
+  EXPECT_LT(Quantile(0.5), 1.1 * spacing);
+  EXPECT_GT(Quantile(0.01), 0.5 * spacing);  // merges that would fold the mesh are not made
+  EXPECT_LE(lengths.back(), 2.0 * spacing);
+  const std::vector<double> rawLengths = EdgeLengths(raw.Samples());
+  EXPECT_LT(rawLengths[rawLengths.size() / 2], 0.8 * spacing);
+  EXPECT_LT(rawLengths.front(), 0.35 * spacing);
+  EXPECT_LT(double(even.Samples().positions.size()), 0.6 * double(raw.Samples().positions.size()));
+  EXPECT_EQ(ExpectClosedAndOriented(even.Samples()), 2);
+  EXPECT_EQ(even.Twins(), HalfEdgeTwins(even.Samples().triangles));
+  for (std::size_t i = 0; i < even.Samples().positions.size(); ++i)
+    EXPECT_EQ(even.Samples().uvs[i],
+              ChartUv(even.Samples().chartList[0], even.Samples().positions[i]));
 }
 
 TEST(Advection, EachPieceGetsItsOwnChart) {
@@ -412,9 +448,16 @@ TEST(Advection, CompressionMergesSamples) {
   const double spacing = 0.1;
   Advection adv(Squashed(1.0), SphericalChart(), Settings(spacing));
   const size_t seeded = adv.Samples().positions.size();
-  for (int frame = 1; frame <= 20; ++frame) adv.Step(Squashed(1.0 - 0.8 * frame / 20.0));
+  int merges = 0;
+  for (int frame = 1; frame <= 20; ++frame) {
+    adv.Step(Squashed(1.0 - 0.8 * frame / 20.0));
+    merges += adv.LastEdits().merges;
+  }
   const SampleSet& s = adv.Samples();
-  EXPECT_LT(s.positions.size(), seeded * 4 / 5);  // the area is 0.55 times the sphere's
+  // The area is 0.55 times the sphere's; edges across the squash shrink fivefold and merge, those
+  // along it keep their length.
+  EXPECT_GT(merges, int(seeded) / 10);
+  EXPECT_LT(s.positions.size(), seeded * 9 / 10);
   EXPECT_EQ(ExpectClosedAndOriented(s), 2);
   EXPECT_EQ(adv.Twins(), HalfEdgeTwins(s.triangles));  // kept through the merges
   EXPECT_LT(MaxSurfaceDistance(Squashed(0.2), s), StepTolerance(Squashed(0.2)));
@@ -577,7 +620,7 @@ TEST(Advection, LargeMeshesGiveTheSameResultOnAnyThreadCount) {
   // Enough triangles that the editor's scan runs in several pieces on two and three threads
   // (and the samples' moves in many).
   std::size_t triangles = 0;
-  const std::vector<SampleSet> results = OnOneTwoAndThreeThreads(0.025, 8, 0.03, false, triangles);
+  const std::vector<SampleSet> results = OnOneTwoAndThreeThreads(0.018, 8, 0.03, false, triangles);
   ASSERT_GT(triangles, 3u * 16384u);
   EXPECT_TRUE(Identical(results[0], results[1]));
   EXPECT_TRUE(Identical(results[0], results[2]));
@@ -602,6 +645,11 @@ TEST(Advection, BadSettingsAndFramesThrowValueError) {
   s = Settings(0.1);
   s.mergeRatio = 1.0;
   Throws(s, "mergeRatio");
+  s = Settings(0.1);
+  s.seedMergeRatio = 0.2;  // below mergeRatio
+  Throws(s, "seedMergeRatio");
+  s.seedMergeRatio = 1.0;  // a split's halves would merge again
+  Throws(s, "seedMergeRatio");
   s = Settings(0.1);
   s.splitRatio = 0.9;
   Throws(s, "splitRatio");
