@@ -96,7 +96,9 @@ class UvLookup {
                       const ParallelFor& = nullptr) = delete;
   // The coordinates where pixel (i, j)'s ray meets the surface at p with unit outward normal n:
   // interpolated where the ray meets the pixel's triangle, when that faces within 60° of n and
-  // the meeting is within a tenth of the spacing of p; else on the nearest point of the triangles
+  // the meeting is within a tenth of the spacing of p; else, when p lies within a tenth of the
+  // spacing of that triangle's plane and projects inside it, at the projection (as a grazing ray
+  // meets the plane far from p); else on the nearest point of the triangles
   // of the pixels up to 2 away (across and down) that face within 60° of n, when one is within
   // 1.5·spacing. Else a walk across the mesh's edges from the pixel's triangle (or the first of
   // those about it) toward p, on the triangles' planes, stops at the triangle p lies over (or
@@ -475,6 +477,15 @@ inline bool UvLookup::AtPixel(int i, int j, const Vec3<double>& origin,
         const double ly = glm::dot(ap, tri.g1), lz = glm::dot(ap, tri.g2);
         FromRecord(tri, triangleUvs_[std::size_t(own.triangle)], {1.0 - ly - lz, ly, lz}, hit);
         return true;
+      }
+      // A grazing ray meets the plane far from p: p's projection, when it lies in the triangle.
+      const Vec3<double> fromA = p - tri.a;
+      if (std::fabs(glm::dot(fromA, tri.normal)) < pixelNear_) {
+        const double ly = glm::dot(fromA, tri.g1), lz = glm::dot(fromA, tri.g2);
+        if (ly >= 0.0 && lz >= 0.0 && ly + lz <= 1.0) {
+          FromRecord(tri, triangleUvs_[std::size_t(own.triangle)], {1.0 - ly - lz, ly, lz}, hit);
+          return true;
+        }
       }
     }
   }

@@ -725,6 +725,54 @@ TEST(UvLookup, PixelsInterpolateWhereTheirRaysMeetTheMesh) {
     }
 }
 
+TEST(UvLookup, GrazingPixelsInterpolateWherePointsProjectOntoTheirTriangle) {
+  // Toward the silhouette a ray meets its triangle's plane far from the surface point p, though
+  // p lies close over the triangle: there p's own projection on the triangle gives the pixel's
+  // coordinates.
+  const TextureMesh mesh = IcoSphere();
+  const double near = 0.1 * mesh.spacing;
+  int answered = 0;
+  for (const CameraView<double>& camera : SphereCameras(240, 180)) {
+    UvLookup lookup;
+    lookup.BuildForPixels(mesh, camera, 0, 0, camera.width, camera.height);
+    for (int j = 0; j < camera.height; ++j)
+      for (int i = 0; i < camera.width; ++i) {
+        const Ray<double> ray = CameraRay(camera, i, j);
+        Vec3<double> p;
+        double t;
+        Vec3<double> w;
+        if (!OnSphere(ray, 1.0, p)) continue;
+        const Vec3<double> n = glm::normalize(p);
+        if (glm::dot(n, -ray.direction) > 0.5) continue;  // the rays that meet the plane near p
+        const int k = CastRay(mesh, ray.origin, ray.direction, t, w);
+        if (k < 0 || !(glm::length(ray.origin + t * ray.direction - p) > 1.1 * near) ||
+            !(glm::dot(FaceNormal(mesh, k), n) > 0.55))
+          continue;
+        // p's projection on triangle k, well inside it and well within a tenth of the spacing.
+        const auto& corners = mesh.triangles[std::size_t(k)];
+        const Vec3<double> a = mesh.positions[corners[0]], b = mesh.positions[corners[1]],
+                           c = mesh.positions[corners[2]];
+        const Vec3<double> normal = FaceNormal(mesh, k);
+        const double height = glm::dot(p - a, normal);
+        const Vec3<double> x = p - height * normal;
+        const double area = glm::dot(glm::cross(b - a, c - a), normal);
+        const Vec3<double> l(glm::dot(glm::cross(c - b, x - b), normal) / area,
+                             glm::dot(glm::cross(a - c, x - c), normal) / area,
+                             glm::dot(glm::cross(b - a, x - a), normal) / area);
+        if (!(std::fabs(height) < 0.9 * near) || !(std::min({l.x, l.y, l.z}) > 1e-6)) continue;
+        if (std::hypot(p.x, p.y) < 0.2) continue;  // u is singular at the poles
+        UvHit hit;
+        ASSERT_TRUE(lookup.AtPixel(i, j, p, n, hit)) << i << ", " << j;
+        EXPECT_EQ(hit.source, UvSource::Triangle);
+        const Vec2<double> expected = UvOn(mesh, k, l);
+        EXPECT_NEAR(Unwrap(hit.uv.x, expected.x, 1.0), expected.x, 1e-9) << i << ", " << j;
+        EXPECT_NEAR(hit.uv.y, expected.y, 1e-9) << i << ", " << j;
+        ++answered;
+      }
+  }
+  EXPECT_GT(answered, 100);
+}
+
 TEST(UvLookup, PixelOffItsTriangleTakesTheNearestOfItsNeighbours) {
   // The surface a little outside the mesh: no pixel's own triangle is near enough, so each
   // takes the nearest point of the triangles its neighbours' rays meet (2 pixels about it).
