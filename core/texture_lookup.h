@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -98,19 +99,19 @@ class UvLookup {
   // interpolated where the ray meets the pixel's triangle, when that faces within 60° of n and
   // the meeting is within a tenth of the spacing of p; else, when p lies within a tenth of the
   // spacing of that triangle's plane and projects inside it, at the projection (as a grazing ray
-  // meets the plane far from p); else on the nearest point of the triangles
-  // of the pixels up to 2 away (across and down) that face within 60° of n, when one is within
-  // 1.5·spacing. Else a walk across the mesh's edges from the pixel's triangle (or the first of
-  // those about it) toward p, on the triangles' planes, stops at the triangle p lies over (or
-  // where it comes back to one it crossed, p lying beyond their edges); of the triangles about
-  // that one's corners, the first along the ray that it meets inside, facing within 60° of n
-  // within a tenth of the spacing of p, else the one nearest p among those facing within 60° of
-  // n within 1.5·spacing, gives the coordinates. A walk passes through a triangle that is not
-  // intact to the better of those beyond it, and gives up at a border, where none beyond is
-  // intact, or after 64 steps. False, `hit` untouched, where nothing gives coordinates: then a
-  // lookup built by Build answers the query. The mesh's twins give the triangles across each
-  // edge (when it has none that fit, they are paired here). The answer depends on the pixel, the
-  // point and the normal alone, never on which pixels were asked before.
+  // meets the plane far from p); else on the nearest point of the triangles of the pixels up to
+  // 2 away (across and down) that face within 60° of n, when one is within 1.5·spacing. Else a walk
+  // across the mesh's edges from the pixel's triangle (or the first of those about it) toward p, on
+  // the triangles' planes, stops at the triangle p lies over (or where it comes back to one it
+  // crossed, p lying beyond their edges); of the triangles about that one's corners, the first
+  // along the ray that it meets inside, facing within 60° of n within a tenth of the spacing of p,
+  // else the one nearest p among those facing within 60° of n within 1.5·spacing, gives the
+  // coordinates. A walk passes through a triangle that is not intact to the better of those beyond
+  // it, and gives up at a border, where none beyond is intact, or after 64 steps. False, `hit`
+  // untouched, where nothing gives coordinates: then a lookup built by Build answers the query. The
+  // mesh's twins give the triangles across each edge (when it has none that fit, they are paired
+  // here). The answer depends on the pixel, the point and the normal alone, never on which pixels
+  // were asked before.
   bool AtPixel(int i, int j, Vec3<double> p, Vec3<double> n, UvHit& hit) const;
   // The same, given the pixel's ray as PixelRays::Unnormalised gives it for the camera of the
   // build (which the other works out itself).
@@ -471,21 +472,16 @@ inline bool UvLookup::AtPixel(int i, int j, const Vec3<double>& origin,
   if (own.triangle >= 0) {
     const Triangle& tri = triangles_[std::size_t(own.triangle)];
     if (glm::dot(tri.normal, n) > kTriangleAgreement) {
-      const Vec3<double> q = origin + own.depth * direction;
-      const Vec3<double> ap = q - tri.a, d = q - p;
-      if (glm::dot(d, d) < pixelNear_ * pixelNear_) {
-        const double ly = glm::dot(ap, tri.g1), lz = glm::dot(ap, tri.g2);
+      const Vec3<double> q = origin + own.depth * direction, d = q - p;
+      // Where the ray meets the plane, or where p projects onto it when that is far from p (a
+      // grazing ray), if p lies close over the triangle.
+      const bool meets = glm::dot(d, d) < pixelNear_ * pixelNear_;
+      const Vec3<double> fromA = (meets ? q : p) - tri.a;
+      const double ly = glm::dot(fromA, tri.g1), lz = glm::dot(fromA, tri.g2);
+      if (meets || (std::fabs(glm::dot(fromA, tri.normal)) < pixelNear_ && ly >= 0.0 && lz >= 0.0 &&
+                    ly + lz <= 1.0)) {
         FromRecord(tri, triangleUvs_[std::size_t(own.triangle)], {1.0 - ly - lz, ly, lz}, hit);
         return true;
-      }
-      // A grazing ray meets the plane far from p: p's projection, when it lies in the triangle.
-      const Vec3<double> fromA = p - tri.a;
-      if (std::fabs(glm::dot(fromA, tri.normal)) < pixelNear_) {
-        const double ly = glm::dot(fromA, tri.g1), lz = glm::dot(fromA, tri.g2);
-        if (ly >= 0.0 && lz >= 0.0 && ly + lz <= 1.0) {
-          FromRecord(tri, triangleUvs_[std::size_t(own.triangle)], {1.0 - ly - lz, ly, lz}, hit);
-          return true;
-        }
       }
     }
   }

@@ -687,6 +687,18 @@ std::vector<CameraView<double>> SphereCameras(int width, int height) {
           MakeCamera({2.5, -2.0, 0.8}, {0.0, 0.0, 0.0}, kUp, true, 0.0, 2.6, width, height)};
 }
 
+// Pixel (i, j), its ray meeting the surface at p with normal n, takes its coordinates from mesh
+// triangle k at barycentric coordinates w.
+void ExpectOnTriangle(const UvLookup& lookup, const TextureMesh& mesh, int i, int j, Vec3<double> p,
+                      Vec3<double> n, int k, Vec3<double> w) {
+  UvHit hit;
+  ASSERT_TRUE(lookup.AtPixel(i, j, p, n, hit)) << i << ", " << j;
+  EXPECT_EQ(hit.source, UvSource::Triangle) << i << ", " << j;
+  const Vec2<double> expected = UvOn(mesh, k, w);
+  EXPECT_NEAR(Unwrap(hit.uv.x, expected.x, 1.0), expected.x, 1e-9) << i << ", " << j;
+  EXPECT_NEAR(hit.uv.y, expected.y, 1e-9) << i << ", " << j;
+}
+
 TEST(UvLookup, PixelsInterpolateWhereTheirRaysMeetTheMesh) {
   const TextureMesh mesh = IcoSphere();
   // Triangles a few pixels wide (72 × 54), and about ten (240 × 180, every third pixel checked):
@@ -712,12 +724,7 @@ TEST(UvLookup, PixelsInterpolateWhereTheirRaysMeetTheMesh) {
               !(glm::dot(FaceNormal(mesh, k), n) > 0.55))
             continue;
           if (std::hypot(p.x, p.y) < 0.2) continue;  // u is singular at the poles
-          UvHit hit;
-          ASSERT_TRUE(lookup.AtPixel(i, j, p, n, hit)) << i << ", " << j;
-          EXPECT_EQ(hit.source, UvSource::Triangle);
-          const Vec2<double> expected = UvOn(mesh, k, w);
-          EXPECT_NEAR(Unwrap(hit.uv.x, expected.x, 1.0), expected.x, 1e-9) << i << ", " << j;
-          EXPECT_NEAR(hit.uv.y, expected.y, 1e-9) << i << ", " << j;
+          ASSERT_NO_FATAL_FAILURE(ExpectOnTriangle(lookup, mesh, i, j, p, n, k, w));
           ++answered;
         }
       EXPECT_GT(answered, 1200) << (camera.orthographic ? "orthographic " : "perspective ")
@@ -761,12 +768,7 @@ TEST(UvLookup, GrazingPixelsInterpolateWherePointsProjectOntoTheirTriangle) {
                              glm::dot(glm::cross(b - a, x - a), normal) / area);
         if (!(std::fabs(height) < 0.9 * near) || !(std::min({l.x, l.y, l.z}) > 1e-6)) continue;
         if (std::hypot(p.x, p.y) < 0.2) continue;  // u is singular at the poles
-        UvHit hit;
-        ASSERT_TRUE(lookup.AtPixel(i, j, p, n, hit)) << i << ", " << j;
-        EXPECT_EQ(hit.source, UvSource::Triangle);
-        const Vec2<double> expected = UvOn(mesh, k, l);
-        EXPECT_NEAR(Unwrap(hit.uv.x, expected.x, 1.0), expected.x, 1e-9) << i << ", " << j;
-        EXPECT_NEAR(hit.uv.y, expected.y, 1e-9) << i << ", " << j;
+        ASSERT_NO_FATAL_FAILURE(ExpectOnTriangle(lookup, mesh, i, j, p, n, k, l));
         ++answered;
       }
   }
