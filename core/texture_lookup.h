@@ -41,9 +41,11 @@ struct UvHit {
   Vec3<double> dUdP{0.0}, dVdP{0.0};
 };
 
-// u moved by whole periods into [0, period); unchanged when period is 0.
+// u moved by whole periods into [0, period); unchanged when period is 0. A u already in range
+// is returned at once, as the division would give it, so that most pixels' coordinates do not
+// wait on a division.
 inline double WrapU(double u, double period) {
-  if (!(period > 0.0)) return u;
+  if (!(period > 0.0) || (u >= 0.0 && u < period)) return u;
   const double w = u - period * FloorOf(u / period);
   return w < period ? w : 0.0;  // a tiny negative u rounds up to the period itself
 }
