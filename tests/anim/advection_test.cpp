@@ -455,7 +455,8 @@ TEST(Advection, CompressionMergesSamples) {
   }
   const SampleSet& s = adv.Samples();
   // The area is 0.55 times the sphere's; edges across the squash shrink fivefold and merge, those
-  // along it keep their length.
+  // along it keep their length: none is left shorter than mergeRatio · spacing.
+  EXPECT_GE(EdgeLengths(s).front(), 0.3 * spacing);
   EXPECT_GT(merges, int(seeded) / 10);
   EXPECT_LT(s.positions.size(), seeded * 9 / 10);
   EXPECT_EQ(ExpectClosedAndOriented(s), 2);
