@@ -54,8 +54,8 @@ fm::AdvectionFrame Frame(int frame, double jitterAmplitude, double jitterScale) 
   f.base = fm::ToWorld(unit, f.placements[0]);
   for (int i = 0; i < 8; ++i)
     f.perturbations.push_back({fm::ToWorld(unit, f.placements[size_t(i) + 1]), i % 2 ? -1.5 : 2.0});
-  // The ellipsoid's box grown by the largest bump (0.39) and its circle (0.05): the seeding grid
-  // covers no more than the solid needs.
+  // The ellipsoid's box grown by the largest perturbation's radius (0.39) and its circle (0.05):
+  // the seeding grid covers no more than the solid needs.
   f.bounds = {-(radii + V(0.45)), radii + V(0.45)};
   fm::FieldParams stick;
   stick.kind = fm::FieldKind::Stick;

@@ -149,7 +149,9 @@ TEST(Advection, SeededEdgesAreAboutTheSpacing) {
   };
   EXPECT_GT(Quantile(0.5), 0.9 * spacing);
   EXPECT_LT(Quantile(0.5), 1.1 * spacing);
-  EXPECT_GT(Quantile(0.01), 0.5 * spacing);  // merges that would fold the mesh are not made
+  // Below half a spacing only the edges whose collapse the editor refuses (it would fold the
+  // mesh or break the link condition): one in a hundred at most.
+  EXPECT_GT(Quantile(0.01), 0.5 * spacing);
   EXPECT_LE(lengths.back(), 2.0 * spacing);
   const std::vector<double> rawLengths = EdgeLengths(raw.Samples());
   EXPECT_LT(rawLengths[rawLengths.size() / 2], 0.8 * spacing);

@@ -752,14 +752,13 @@ TEST(UvLookup, GrazingPixelsInterpolateWherePointsProjectOntoTheirTriangle) {
         const Vec3<double> n = glm::normalize(p);
         if (glm::dot(n, -ray.direction) > 0.5) continue;  // the rays that meet the plane near p
         const int k = CastRay(mesh, ray.origin, ray.direction, t, w);
-        if (k < 0 || !(glm::length(ray.origin + t * ray.direction - p) > 1.1 * near) ||
-            !(glm::dot(FaceNormal(mesh, k), n) > 0.55))
-          continue;
+        if (k < 0 || !(glm::length(ray.origin + t * ray.direction - p) > 1.1 * near)) continue;
+        const Vec3<double> normal = FaceNormal(mesh, k);
+        if (!(glm::dot(normal, n) > 0.55)) continue;
         // p's projection on triangle k, well inside it and well within a tenth of the spacing.
         const auto& corners = mesh.triangles[std::size_t(k)];
         const Vec3<double> a = mesh.positions[corners[0]], b = mesh.positions[corners[1]],
                            c = mesh.positions[corners[2]];
-        const Vec3<double> normal = FaceNormal(mesh, k);
         const double height = glm::dot(p - a, normal);
         const Vec3<double> x = p - height * normal;
         const double area = glm::dot(glm::cross(b - a, c - a), normal);
