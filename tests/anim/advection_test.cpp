@@ -448,29 +448,37 @@ TEST(Advection, CompressionMergesSamples) {
     return Frame(s, {Field(FieldKind::Stick)});
   };
   const double spacing = 0.1;
-  Advection adv(Squashed(1.0), SphericalChart(), Settings(spacing));
-  const size_t seeded = adv.Samples().positions.size();
-  int merges = 0;
-  for (int frame = 1; frame <= 20; ++frame) {
-    adv.Step(Squashed(1.0 - 0.8 * frame / 20.0));
-    merges += adv.LastEdits().merges;
-  }
-  const SampleSet& s = adv.Samples();
-  // The area is 0.55 times the sphere's; edges across the squash shrink fivefold and merge, those
-  // along it keep their length: none is left shorter than mergeRatio · spacing.
-  EXPECT_GE(EdgeLengths(s).front(), 0.3 * spacing);
-  EXPECT_GT(merges, int(seeded) / 10);
-  EXPECT_LT(s.positions.size(), seeded * 9 / 10);
-  EXPECT_EQ(ExpectClosedAndOriented(s), 2);
-  EXPECT_EQ(adv.Twins(), HalfEdgeTwins(s.triangles));  // kept through the merges
-  EXPECT_LT(MaxSurfaceDistance(Squashed(0.2), s), StepTolerance(Squashed(0.2)));
-  // Merged samples keep the coordinates they were seeded with: the chart's at the unsquashed
-  // position.
-  for (size_t i = 0; i < s.positions.size(); ++i) {
-    const V unsquashed(s.positions[i].x / 0.2, s.positions[i].y, s.positions[i].z);
-    const Vec2<double> expected = ChartUv(s.chartList[0], unsquashed);
-    if (std::fabs(expected.y - 0.5) > 0.4) continue;
-    EXPECT_LT(CircularDistance(s.uvs[i].x, expected.x, 1.0), 1e-9);
+  // Seeded as usual (edges about one spacing), and as marching tetrahedra leaves the mesh (many
+  // edges just above mergeRatio · spacing, which any squash takes below it).
+  AdvectionSettings dense = Settings(spacing);
+  dense.seedMergeRatio = dense.mergeRatio;
+  for (const AdvectionSettings& settings : {Settings(spacing), dense}) {
+    const bool even = settings.seedMergeRatio > settings.mergeRatio;
+    SCOPED_TRACE(even ? "edges of one spacing" : "marching tetrahedra's edges");
+    Advection adv(Squashed(1.0), SphericalChart(), settings);
+    const size_t seeded = adv.Samples().positions.size();
+    int merges = 0;
+    for (int frame = 1; frame <= 20; ++frame) {
+      adv.Step(Squashed(1.0 - 0.8 * frame / 20.0));
+      merges += adv.LastEdits().merges;
+    }
+    const SampleSet& s = adv.Samples();
+    // The area is 0.55 times the sphere's; edges across the squash shrink fivefold and merge,
+    // those along it keep their length: none is left shorter than mergeRatio · spacing.
+    EXPECT_GE(EdgeLengths(s).front(), 0.3 * spacing);
+    EXPECT_GT(merges, int(seeded) / 10);
+    EXPECT_LT(s.positions.size(), even ? seeded * 9 / 10 : seeded * 4 / 5);
+    EXPECT_EQ(ExpectClosedAndOriented(s), 2);
+    EXPECT_EQ(adv.Twins(), HalfEdgeTwins(s.triangles));  // kept through the merges
+    EXPECT_LT(MaxSurfaceDistance(Squashed(0.2), s), StepTolerance(Squashed(0.2)));
+    // Merged samples keep the coordinates they were seeded with: the chart's at the unsquashed
+    // position.
+    for (size_t i = 0; i < s.positions.size(); ++i) {
+      const V unsquashed(s.positions[i].x / 0.2, s.positions[i].y, s.positions[i].z);
+      const Vec2<double> expected = ChartUv(s.chartList[0], unsquashed);
+      if (std::fabs(expected.y - 0.5) > 0.4) continue;
+      EXPECT_LT(CircularDistance(s.uvs[i].x, expected.x, 1.0), 1e-9);
+    }
   }
 }
 
