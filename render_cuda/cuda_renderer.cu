@@ -1,20 +1,17 @@
 // The CUDA launcher: a frame is one upload of the flat scene, three kernels over core's code
 // (prune every cell, select every subcell's objects, render every pixel) and one copy back, all
 // queued on the slot's stream. No formula lives here: every decision and every pixel is the
-// FM_CPU_GPU code the CPU renderer runs, and a textured frame gets the CPU renderer's texture pass
-// on the host once it is back.
-#include "render_cuda/cuda_renderer.h"
-
+// FM_CPU_GPU code the CPU renderer runs, the buffers' layouts and each thread's work are
+// launch_plan.h's, and a textured frame gets the CPU renderer's texture pass on the host once it
+// is back.
 #include <cuda_runtime.h>
 
-#include <algorithm>
-#include <cstring>
-#include <vector>
+#include <string>
+#include <utility>
 
-#include "core/cell_scene.h"
 #include "core/error.h"
-#include "core/render_pixel.h"
-#include "render_cpu/texture_pass.h"
+#include "render_cuda/cuda_renderer.h"
+#include "render_cuda/launch_plan.h"
 
 namespace fm {
 namespace {
@@ -87,115 +84,22 @@ class PinnedBuffer {
   std::size_t size_ = 0;
 };
 
-// Offsets of several arrays packed in one buffer, each aligned for its type.
-class Layout {
- public:
-  template <class U> std::size_t Add(std::size_t count) {
-    constexpr std::size_t align = alignof(U) > 16 ? alignof(U) : 16;
-    size_ = (size_ + align - 1) / align * align;
-    const std::size_t offset = size_;
-    size_ += sizeof(U) * count;
-    return offset;
-  }
-  std::size_t Size() const { return size_ ? size_ : 1; }
-
- private:
-  std::size_t size_ = 0;
-};
-
-template <class U> U* At(char* base, std::size_t offset) {
-  return reinterpret_cast<U*>(base + offset);
-}
-
-// Every cell's pruned scene and every subcell's selection, side by side in device memory: cell c
-// owns entries [c·capacity, (c + 1)·capacity) of each cell array.
-template <class T> struct CellArena {
-  Perturbation<T>* perturbations;
-  PrunedObject<FreeFormView<T>, T>* objects;
-  PrunedObject<MorphView<T>, T>* morphs;
-  PrunedObject<TreeView<T>, T>* trees;
-  TreeNode<T>* treeNodes;
-  FreeFormView<T>* treeLeaves;
-  FreeFormView<T>* subObjects;
-  MorphView<T>* subMorphs;
-  TreeView<T>* subTrees;
-  SceneView<T>* subViews;  // per subcell: the view its pixels render
-  int* kept;               // per subcell: perturbations its objects keep
-  CellCapacity capacity;
-  int cellsX, cells;
-
-  FM_CPU_GPU CellStore<T> Cell(int c) const {
-    return {perturbations + c * capacity.perturbations, objects + c * capacity.objects,
-            morphs + c * capacity.morphs,               trees + c * capacity.trees,
-            treeNodes + c * capacity.treeNodes,         treeLeaves + c * capacity.treeLeaves};
-  }
-  FM_CPU_GPU SubcellStore<T> Subcell(int s) const {
-    return {subObjects + s * capacity.objects, subMorphs + s * capacity.morphs,
-            subTrees + s * capacity.trees};
-  }
-};
-
-struct DeviceImage {
-  float* rgba;
-  float* depth;   // null unless asked for or the scene is textured
-  float* normal;  // null unless asked for or the scene is textured
-  int* object;    // null unless asked for or the scene is textured
-  int width, height;
-};
-
-// One thread per cell: the loop body of the CPU renderer's Prune.
+// One thread per cell.
 template <class T> __global__ void PruneCellsKernel(PruneInput<T> in, CellArena<T> arena) {
-  const int c = int(blockIdx.x * blockDim.x + threadIdx.x);
-  if (c >= arena.cells) return;
-  const PixelRect cell = CellRect(c % arena.cellsX, c / arena.cellsX, in.scene.camera.width,
-                                  in.scene.camera.height);
-  PruneCell(in, cell, arena.Cell(c));
+  PruneCellThread(in, arena, int(blockIdx.x * blockDim.x + threadIdx.x));
 }
 
 // One thread per subcell, after every cell is pruned.
 template <class T> __global__ void SelectSubcellsKernel(PruneInput<T> in, CellArena<T> arena) {
-  const int s = int(blockIdx.x * blockDim.x + threadIdx.x);
-  if (s >= arena.cells * kSubcellsPerCell) return;
-  const int c = s / kSubcellsPerCell;
-  const PixelRect cell = CellRect(c % arena.cellsX, c / arena.cellsX, in.scene.camera.width,
-                                  in.scene.camera.height);
-  const PixelRect sub = SubcellRect(cell, s % kSubcellsPerCell);
-  if (sub.x0 >= sub.x1 || sub.y0 >= sub.y1) {  // beyond a partial cell's edge: no pixels
-    arena.kept[s] = 0;
-    return;
-  }
-  int kept = 0;
-  arena.subViews[s] = SelectSubcell(in, arena.Cell(c), sub, arena.Subcell(s), kept);
-  arena.kept[s] = kept;
+  SelectSubcellThread(in, arena, int(blockIdx.x * blockDim.x + threadIdx.x));
 }
 
 // One block of kSubcellSize² threads per subcell, so a block's pixels share one pruned view.
-// Without pruning (`subViews` null) every pixel renders the whole scene.
 template <class T>
 __global__ void PixelKernel(SceneView<T> scene, const SceneView<T>* subViews, int cellsX,
                             TraceSettings trace, DeviceImage out) {
-  const int i = int(blockIdx.x * blockDim.x + threadIdx.x);
-  const int j = int(blockIdx.y * blockDim.y + threadIdx.y);
-  if (i >= out.width || j >= out.height) return;
-  constexpr int perRow = kCellSize / kSubcellSize;
-  const int c = int(blockIdx.y) / perRow * cellsX + int(blockIdx.x) / perRow;
-  const int s = int(blockIdx.y) % perRow * perRow + int(blockIdx.x) % perRow;
-  const SceneView<T>& view = subViews ? subViews[c * kSubcellsPerCell + s] : scene;
-  const PixelResult<T> px = RenderPixel(view, trace, i, j);
-  const std::size_t idx = std::size_t(j) * std::size_t(out.width) + std::size_t(i);
-  float* rgba = out.rgba + idx * 4;
-  rgba[0] = float(px.color.x);
-  rgba[1] = float(px.color.y);
-  rgba[2] = float(px.color.z);
-  rgba[3] = float(px.alpha);
-  if (out.depth) out.depth[idx] = float(px.depth);
-  if (out.object) out.object[idx] = px.object;
-  if (out.normal) {
-    float* n = out.normal + idx * 3;
-    n[0] = float(px.normal.x);
-    n[1] = float(px.normal.y);
-    n[2] = float(px.normal.z);
-  }
+  PixelThread(scene, subViews, cellsX, trace, out, int(blockIdx.x * blockDim.x + threadIdx.x),
+              int(blockIdx.y * blockDim.y + threadIdx.y));
 }
 
 // A frame in flight: its stream, the buffers it owns and where its outputs lie.
@@ -205,13 +109,8 @@ struct Slot {
   DeviceBuffer scene, cells, image;
   PinnedBuffer sceneStage, imageStage;
   SceneData sized;  // the frame's scene at its size, for the texture pass once it is back
+  FramePlan plan;
   bool pending = false;
-  int width = 0, height = 0, cellsX = 0, cellsY = 0;
-  bool prune = false;
-  bool depth = false, normal = false, object = false;  // the buffers coming back
-  bool textured = false;
-  double perturbations = 0;  // in the whole scene
-  std::size_t rgbaAt = 0, depthAt = 0, normalAt = 0, objectAt = 0, keptAt = 0, imageBytes = 0;
 };
 
 }  // namespace
@@ -224,159 +123,30 @@ struct CudaSequence::Impl {
   template <class T> void Submit(const SceneData& scene, Slot& slot);
 };
 
-namespace {
-
-// Stages the flat scene into the slot's pinned buffer with device pointers, queues its copy and
-// returns what the kernels read.
-template <class T>
-PruneInput<T> UploadScene(const FlatScene<T>& flat, int materialCount, Slot& slot) {
-  const SceneView<T>& v = flat.View();
-  const CellCapacity cap = CapacityOf(v);
-  Layout layout;
-  const std::size_t perturbationsAt = layout.Add<Perturbation<T>>(cap.perturbations);
-  const std::size_t supportsAt = layout.Add<Box<T>>(cap.perturbations);
-  const std::size_t objectsAt = layout.Add<FreeFormView<T>>(cap.objects);
-  const std::size_t morphsAt = layout.Add<MorphView<T>>(cap.morphs);
-  const std::size_t treesAt = layout.Add<TreeView<T>>(cap.trees);
-  const std::size_t nodesAt = layout.Add<TreeNode<T>>(cap.treeNodes);
-  const std::size_t leavesAt = layout.Add<FreeFormView<T>>(cap.treeLeaves);
-  const std::size_t leafSupportsAt = layout.Add<const Box<T>*>(cap.treeLeaves);
-  const std::size_t materialsAt = layout.Add<MaterialView<T>>(std::size_t(materialCount));
-  const std::size_t lightsAt = layout.Add<LightView<T>>(std::size_t(v.lightCount));
-  slot.sceneStage.Reserve(layout.Size());
-  slot.scene.Reserve(layout.Size());
-  char* host = slot.sceneStage.Data();
-  char* device = slot.scene.Data();
-
-  Perturbation<T>* const devicePerturbations = At<Perturbation<T>>(device, perturbationsAt);
-  const Box<T>* const deviceSupports = At<Box<T>>(device, supportsAt);
-  int used = 0;
-  auto rebase = [&](FreeFormView<T> ff) {
-    for (int i = 0; i < ff.perturbationCount; ++i) {
-      At<Perturbation<T>>(host, perturbationsAt)[used + i] = ff.perturbations[i];
-      At<Box<T>>(host, supportsAt)[used + i] = flat.SupportOf(ff.perturbations + i);
-    }
-    ff.perturbations = devicePerturbations + used;
-    used += ff.perturbationCount;
-    return ff;
-  };
-  for (int k = 0; k < v.objectCount; ++k)
-    At<FreeFormView<T>>(host, objectsAt)[k] = rebase(v.objects[k]);
-  for (int k = 0; k < v.morphCount; ++k) {
-    MorphView<T> m = v.morphs[k];
-    m.from = rebase(m.from);
-    m.to = rebase(m.to);
-    At<MorphView<T>>(host, morphsAt)[k] = m;
-  }
-  int nodes = 0, leaves = 0;
-  for (int k = 0; k < v.treeCount; ++k) {
-    TreeView<T> t = v.trees[k];
-    std::copy(t.nodes, t.nodes + t.nodeCount, At<TreeNode<T>>(host, nodesAt) + nodes);
-    for (int i = 0; i < t.leafCount; ++i) {
-      const FreeFormView<T> leaf = rebase(t.leaves[i]);
-      At<FreeFormView<T>>(host, leavesAt)[leaves + i] = leaf;
-      At<const Box<T>*>(host, leafSupportsAt)[leaves + i] =
-          leaf.perturbationCount ? deviceSupports + (leaf.perturbations - devicePerturbations)
-                                 : nullptr;
-    }
-    t.nodes = At<TreeNode<T>>(device, nodesAt) + nodes;
-    t.leaves = At<FreeFormView<T>>(device, leavesAt) + leaves;
-    At<TreeView<T>>(host, treesAt)[k] = t;
-    nodes += t.nodeCount;
-    leaves += t.leafCount;
-  }
-  std::copy(v.materials, v.materials + materialCount, At<MaterialView<T>>(host, materialsAt));
-  std::copy(v.lights, v.lights + v.lightCount, At<LightView<T>>(host, lightsAt));
-  FM_CUDA_CHECK(cudaMemcpyAsync(device, host, layout.Size(), cudaMemcpyHostToDevice, slot.stream));
-
-  SceneView<T> d = v;
-  d.objects = At<FreeFormView<T>>(device, objectsAt);
-  d.morphs = At<MorphView<T>>(device, morphsAt);
-  d.trees = At<TreeView<T>>(device, treesAt);
-  d.materials = At<MaterialView<T>>(device, materialsAt);
-  d.lights = At<LightView<T>>(device, lightsAt);
-  return {d, devicePerturbations, deviceSupports, At<const Box<T>*>(device, leafSupportsAt)};
-}
-
-// Carves the slot's cell buffer into every cell's and subcell's storage.
-template <class T>
-CellArena<T> ReserveCells(const CellCapacity& cap, int cellsX, int cells, int* kept, Slot& slot) {
-  const std::size_t n = std::size_t(cells), subs = n * kSubcellsPerCell;
-  Layout layout;
-  const std::size_t perturbationsAt = layout.Add<Perturbation<T>>(n * cap.perturbations);
-  const std::size_t objectsAt = layout.Add<PrunedObject<FreeFormView<T>, T>>(n * cap.objects);
-  const std::size_t morphsAt = layout.Add<PrunedObject<MorphView<T>, T>>(n * cap.morphs);
-  const std::size_t treesAt = layout.Add<PrunedObject<TreeView<T>, T>>(n * cap.trees);
-  const std::size_t nodesAt = layout.Add<TreeNode<T>>(n * cap.treeNodes);
-  const std::size_t leavesAt = layout.Add<FreeFormView<T>>(n * cap.treeLeaves);
-  const std::size_t subObjectsAt = layout.Add<FreeFormView<T>>(subs * cap.objects);
-  const std::size_t subMorphsAt = layout.Add<MorphView<T>>(subs * cap.morphs);
-  const std::size_t subTreesAt = layout.Add<TreeView<T>>(subs * cap.trees);
-  const std::size_t subViewsAt = layout.Add<SceneView<T>>(subs);
-  slot.cells.Reserve(layout.Size());
-  char* d = slot.cells.Data();
-  return {At<Perturbation<T>>(d, perturbationsAt),
-          At<PrunedObject<FreeFormView<T>, T>>(d, objectsAt),
-          At<PrunedObject<MorphView<T>, T>>(d, morphsAt),
-          At<PrunedObject<TreeView<T>, T>>(d, treesAt),
-          At<TreeNode<T>>(d, nodesAt),
-          At<FreeFormView<T>>(d, leavesAt),
-          At<FreeFormView<T>>(d, subObjectsAt),
-          At<MorphView<T>>(d, subMorphsAt),
-          At<TreeView<T>>(d, subTreesAt),
-          At<SceneView<T>>(d, subViewsAt),
-          kept,
-          cap,
-          cellsX,
-          cells};
-}
-
-}  // namespace
-
 template <class T> void CudaSequence::Impl::Submit(const SceneData& sceneIn, Slot& slot) {
   slot.sized = SizedScene(sceneIn, settings);
   const SceneData& scene = slot.sized;
   const FlatScene<T> flat(scene);
+  slot.plan = FramePlan(scene, settings, flat.PerturbationCount());
+  const FramePlan& plan = slot.plan;
+  slot.image.Reserve(plan.imageBytes);
+  slot.imageStage.Reserve(plan.imageBytes);
+  char* image = slot.image.Data();
 
-  slot.width = scene.width;
-  slot.height = scene.height;
-  slot.cellsX = (scene.width + kCellSize - 1) / kCellSize;
-  slot.cellsY = (scene.height + kCellSize - 1) / kCellSize;
-  slot.prune = settings.prune;
-  slot.perturbations = double(flat.PerturbationCount());
-  const int cells = slot.cellsX * slot.cellsY;
-  const std::size_t pixels = std::size_t(scene.width) * std::size_t(scene.height);
-  // The texture pass reads depth, normal and object ids; Wait drops those not asked for.
-  const bool textured = !scene.textured.empty();
-  slot.textured = textured;
-  slot.depth = settings.depth || textured;
-  slot.normal = settings.normal || textured;
-  slot.object = settings.object || textured;
-
-  Layout image;
-  slot.rgbaAt = image.Add<float>(pixels * 4);
-  slot.depthAt = image.Add<float>(slot.depth ? pixels : 0);
-  slot.normalAt = image.Add<float>(slot.normal ? pixels * 3 : 0);
-  slot.objectAt = image.Add<int>(slot.object ? pixels : 0);
-  slot.keptAt = image.Add<int>(std::size_t(cells) * kSubcellsPerCell);
-  slot.imageBytes = image.Size();
-  slot.image.Reserve(slot.imageBytes);
-  slot.imageStage.Reserve(slot.imageBytes);
-  char* d = slot.image.Data();
-  const DeviceImage out{At<float>(d, slot.rgbaAt),
-                        slot.depth ? At<float>(d, slot.depthAt) : nullptr,
-                        slot.normal ? At<float>(d, slot.normalAt) : nullptr,
-                        slot.object ? At<int>(d, slot.objectAt) : nullptr,
-                        scene.width,
-                        scene.height};
-
-  const PruneInput<T> in = UploadScene(flat, int(scene.materials.size()), slot);
+  const SceneUpload<T> upload(flat, int(scene.materials.size()));
+  slot.sceneStage.Reserve(upload.Bytes());
+  slot.scene.Reserve(upload.Bytes());
+  const PruneInput<T> in = upload.Stage(slot.sceneStage.Data(), slot.scene.Data());
+  FM_CUDA_CHECK(cudaMemcpyAsync(slot.scene.Data(), slot.sceneStage.Data(), upload.Bytes(),
+                                cudaMemcpyHostToDevice, slot.stream));
   FM_CUDA_CHECK(cudaEventRecord(slot.kernelsStart, slot.stream));
+  const int cells = plan.Cells();
   if (cells > 0) {
     const SceneView<T>* subViews = nullptr;
-    if (settings.prune) {
-      const CellArena<T> arena =
-          ReserveCells<T>(CapacityOf(flat.View()), slot.cellsX, cells, At<int>(d, slot.keptAt), slot);
+    if (plan.prune) {
+      const CellPlan<T> cellPlan(CapacityOf(flat.View()), cells);
+      slot.cells.Reserve(cellPlan.Bytes());
+      const CellArena<T> arena = cellPlan.Carve(slot.cells.Data(), plan.Kept(image), plan.cellsX);
       constexpr int threads = 64;
       PruneCellsKernel<T><<<(cells + threads - 1) / threads, threads, 0, slot.stream>>>(in, arena);
       FM_CUDA_CHECK(cudaGetLastError());
@@ -385,16 +155,15 @@ template <class T> void CudaSequence::Impl::Submit(const SceneData& sceneIn, Slo
       FM_CUDA_CHECK(cudaGetLastError());
       subViews = arena.subViews;
     }
-    constexpr int perRow = kCellSize / kSubcellSize;
     const dim3 block(kSubcellSize, kSubcellSize);
-    const dim3 grid(unsigned(slot.cellsX * perRow), unsigned(slot.cellsY * perRow));
-    PixelKernel<T><<<grid, block, 0, slot.stream>>>(in.scene, subViews, slot.cellsX,
-                                                    settings.trace, out);
+    const dim3 grid(unsigned(plan.BlocksX()), unsigned(plan.BlocksY()));
+    PixelKernel<T><<<grid, block, 0, slot.stream>>>(in.scene, subViews, plan.cellsX, settings.trace,
+                                                    plan.Image(image));
     FM_CUDA_CHECK(cudaGetLastError());
   }
   FM_CUDA_CHECK(cudaEventRecord(slot.kernelsEnd, slot.stream));
-  FM_CUDA_CHECK(cudaMemcpyAsync(slot.imageStage.Data(), d, slot.imageBytes, cudaMemcpyDeviceToHost,
-                                slot.stream));
+  FM_CUDA_CHECK(cudaMemcpyAsync(slot.imageStage.Data(), image, plan.imageBytes,
+                                cudaMemcpyDeviceToHost, slot.stream));
 }
 
 CudaSequence::CudaSequence(const RenderSettings& settings) : impl_(std::make_unique<Impl>()) {
@@ -441,49 +210,8 @@ FrameBuffers CudaSequence::Wait(RenderStats* stats, double* kernelMs) {
     FM_CUDA_CHECK(cudaEventElapsedTime(&ms, slot.kernelsStart, slot.kernelsEnd));
     *kernelMs = double(ms);
   }
-  const RenderSettings& settings = impl_->settings;
   const SceneData scene = std::move(slot.sized);
-  FrameBuffers frame;
-  frame.width = slot.width;
-  frame.height = slot.height;
-  const std::size_t pixels = std::size_t(slot.width) * std::size_t(slot.height);
-  const char* host = slot.imageStage.Data();
-  auto take = [&]<class U>(std::vector<U>& to, std::size_t at, std::size_t count) {
-    const U* from = reinterpret_cast<const U*>(host + at);
-    to.assign(from, from + count);
-  };
-  take(frame.rgba, slot.rgbaAt, pixels * 4);
-  if (slot.depth) take(frame.depth, slot.depthAt, pixels);
-  if (slot.normal) take(frame.normal, slot.normalAt, pixels * 3);
-  if (slot.object) take(frame.object, slot.objectAt, pixels);
-  if (stats) {
-    stats->perturbationsPerPixel = slot.perturbations;
-    if (!slot.prune || pixels == 0) {
-      stats->activePerturbationsPerPixel = slot.perturbations;
-    } else {
-      const int* kept = reinterpret_cast<const int*>(host + slot.keptAt);
-      double sum = 0;
-      for (int c = 0; c < slot.cellsX * slot.cellsY; ++c) {
-        const PixelRect cell = CellRect(c % slot.cellsX, c / slot.cellsX, slot.width, slot.height);
-        for (int s = 0; s < kSubcellsPerCell; ++s) {
-          const PixelRect sub = SubcellRect(cell, s);
-          if (sub.x0 >= sub.x1 || sub.y0 >= sub.y1) continue;
-          sum += double(kept[c * kSubcellsPerCell + s]) * double(sub.x1 - sub.x0) *
-                 double(sub.y1 - sub.y0);
-        }
-      }
-      stats->activePerturbationsPerPixel = sum / double(pixels);
-    }
-  }
-  // A textured frame gets the CPU renderer's texture pass here, on the host; then only the
-  // buffers asked for stay.
-  if (slot.textured) {
-    ApplyTextures(scene, frame, settings.threads, settings.uv);
-    if (!settings.depth) frame.depth = {};
-    if (!settings.normal) frame.normal = {};
-    if (!settings.object) frame.object = {};
-  }
-  return frame;
+  return CollectFrame(slot.plan, slot.imageStage.Data(), scene, impl_->settings, stats);
 }
 
 bool CudaAvailable() { return DeviceProblem().empty(); }
