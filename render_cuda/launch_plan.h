@@ -123,34 +123,27 @@ class SceneUpload {
 };
 
 // Every cell's pruned scene and every subcell's selection, side by side in one buffer: cell c
-// owns entries [c·capacity, (c + 1)·capacity) of each cell array.
+// owns entries [c·capacity, (c + 1)·capacity) of each cell array, subcell s likewise.
 template <class T>
 struct CellArena {
-  Perturbation<T>* perturbations;
-  PrunedObject<FreeFormView<T>, T>* objects;
-  PrunedObject<MorphView<T>, T>* morphs;
-  PrunedObject<TreeView<T>, T>* trees;
-  TreeNode<T>* treeNodes;
-  FreeFormView<T>* treeLeaves;
-  FreeFormView<T>* subObjects;
-  MorphView<T>* subMorphs;
-  TreeView<T>* subTrees;
-  SceneView<T>* subViews;  // per subcell: the view its pixels render
-  int* kept;               // per subcell: perturbations its objects keep
+  CellStore<T> first;        // cell 0's storage
+  SubcellStore<T> firstSub;  // subcell 0's
+  SceneView<T>* subViews;    // per subcell: the view its pixels render
+  int* kept;                 // per subcell: perturbations its objects keep
   CellCapacity capacity;
   int cellsX, cells;
 
   FM_CPU_GPU CellStore<T> Cell(int c) const {
-    return {perturbations + c * capacity.perturbations,
-            objects + c * capacity.objects,
-            morphs + c * capacity.morphs,
-            trees + c * capacity.trees,
-            treeNodes + c * capacity.treeNodes,
-            treeLeaves + c * capacity.treeLeaves};
+    return {first.perturbations + c * capacity.perturbations,
+            first.objects + c * capacity.objects,
+            first.morphs + c * capacity.morphs,
+            first.trees + c * capacity.trees,
+            first.treeNodes + c * capacity.treeNodes,
+            first.treeLeaves + c * capacity.treeLeaves};
   }
   FM_CPU_GPU SubcellStore<T> Subcell(int s) const {
-    return {subObjects + s * capacity.objects, subMorphs + s * capacity.morphs,
-            subTrees + s * capacity.trees};
+    return {firstSub.objects + s * capacity.objects, firstSub.morphs + s * capacity.morphs,
+            firstSub.trees + s * capacity.trees};
   }
 };
 
@@ -176,20 +169,16 @@ class CellPlan {
 
   // The arena in the cell buffer at `base`; `kept` (one int per subcell) lies elsewhere.
   CellArena<T> Carve(char* base, int* kept, int cellsX) const {
-    return {At<Perturbation<T>>(base, perturbationsAt_),
-            At<PrunedObject<FreeFormView<T>, T>>(base, objectsAt_),
-            At<PrunedObject<MorphView<T>, T>>(base, morphsAt_),
-            At<PrunedObject<TreeView<T>, T>>(base, treesAt_),
-            At<TreeNode<T>>(base, nodesAt_),
-            At<FreeFormView<T>>(base, leavesAt_),
-            At<FreeFormView<T>>(base, subObjectsAt_),
-            At<MorphView<T>>(base, subMorphsAt_),
-            At<TreeView<T>>(base, subTreesAt_),
-            At<SceneView<T>>(base, subViewsAt_),
-            kept,
-            capacity_,
-            cellsX,
-            cells_};
+    const CellStore<T> first{At<Perturbation<T>>(base, perturbationsAt_),
+                             At<PrunedObject<FreeFormView<T>, T>>(base, objectsAt_),
+                             At<PrunedObject<MorphView<T>, T>>(base, morphsAt_),
+                             At<PrunedObject<TreeView<T>, T>>(base, treesAt_),
+                             At<TreeNode<T>>(base, nodesAt_),
+                             At<FreeFormView<T>>(base, leavesAt_)};
+    const SubcellStore<T> firstSub{At<FreeFormView<T>>(base, subObjectsAt_),
+                                   At<MorphView<T>>(base, subMorphsAt_),
+                                   At<TreeView<T>>(base, subTreesAt_)};
+    return {first, firstSub, At<SceneView<T>>(base, subViewsAt_), kept, capacity_, cellsX, cells_};
   }
 
  private:

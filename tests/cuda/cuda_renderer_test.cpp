@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <iostream>
 #include <vector>
 
@@ -19,14 +18,6 @@ namespace {
 #define FM_REQUIRE_DEVICE()                                                               \
   if (!CudaAvailable())                                                                   \
   GTEST_SKIP() << CudaDeviceDescription() << "; the CUDA renderer is not checked here"
-
-const char* MethodName(Method m) {
-  return m == Method::Exact ? "exact" : m == Method::March ? "march" : "interval";
-}
-
-bool SameBits(const std::vector<float>& a, const std::vector<float>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
-}
 
 TEST(CudaRenderer, NoDeviceIsReportedAsNoDevice) {
   if (CudaAvailable()) GTEST_SKIP() << "a CUDA device is present: " << CudaDeviceDescription();
@@ -103,8 +94,7 @@ TEST(CudaRenderer, EveryClipMatchesTheCpu) {
         gpuControl.stats = &gpuStats;
         const FrameBuffers cpu = RenderFrame(cf.scene, s, cpuControl);
         const FrameBuffers gpu = RenderFrameCuda(cf.scene, s, gpuControl);
-        const std::string what = cf.Name() + " " + MethodName(method) +
-                                 (precision == Precision::Float ? " float" : " double");
+        const std::string what = test::ConfigName(cf, method, precision);
         ASSERT_EQ(cpu.rgba.size(), gpu.rgba.size()) << what;
         ASSERT_EQ(cpu.depth.size(), gpu.depth.size()) << what;
         ASSERT_EQ(cpu.normal.size(), gpu.normal.size()) << what;
@@ -150,10 +140,10 @@ TEST(CudaRenderer, EveryClipMatchesTheCpu) {
             << hits << " hit pixels";
         if (uvJumps > 0) std::cout << "[ uv jumps ] " << what << ": " << uvJumps << "\n";
         ++frames;
-        const bool beauty = SameBits(cpu.rgba, gpu.rgba);
+        const bool beauty = test::SameBits(cpu.rgba, gpu.rgba);
         identicalBeauty += beauty;
-        identicalAll += beauty && SameBits(cpu.depth, gpu.depth) &&
-                        SameBits(cpu.normal, gpu.normal) && SameBits(cpu.uv, gpu.uv) &&
+        identicalAll += beauty && test::SameBits(cpu.depth, gpu.depth) &&
+                        test::SameBits(cpu.normal, gpu.normal) && test::SameBits(cpu.uv, gpu.uv) &&
                         cpu.object == gpu.object;
         if (!beauty) std::cout << "[ beauty differs ] " << what << "\n";
       }
@@ -181,9 +171,12 @@ TEST(CudaRenderer, PruningChangesNoBitsOnTheDevice) {
         const FrameBuffers pruned = RenderFrameCuda(scene, s);
         s.prune = false;
         const FrameBuffers whole = RenderFrameCuda(scene, s);
-        EXPECT_TRUE(SameBits(pruned.rgba, whole.rgba)) << clip << " " << MethodName(method);
-        EXPECT_TRUE(SameBits(pruned.depth, whole.depth)) << clip << " " << MethodName(method);
-        EXPECT_TRUE(SameBits(pruned.normal, whole.normal)) << clip << " " << MethodName(method);
+        EXPECT_TRUE(test::SameBits(pruned.rgba, whole.rgba))
+            << clip << " " << test::MethodName(method);
+        EXPECT_TRUE(test::SameBits(pruned.depth, whole.depth))
+            << clip << " " << test::MethodName(method);
+        EXPECT_TRUE(test::SameBits(pruned.normal, whole.normal))
+            << clip << " " << test::MethodName(method);
       }
     }
   }
@@ -208,8 +201,8 @@ TEST(CudaRenderer, SequenceGivesTheFramesOfSingleRendersInOrder) {
     }
     const FrameBuffers got = sequence.Wait();
     const FrameBuffers want = RenderFrameCuda(clip.SceneAt(range.first + f), s);
-    EXPECT_TRUE(SameBits(got.rgba, want.rgba)) << "frame " << f;
-    EXPECT_TRUE(SameBits(got.depth, want.depth)) << "frame " << f;
+    EXPECT_TRUE(test::SameBits(got.rgba, want.rgba)) << "frame " << f;
+    EXPECT_TRUE(test::SameBits(got.depth, want.depth)) << "frame " << f;
   }
   EXPECT_EQ(0, sequence.Pending());
 }
@@ -235,7 +228,7 @@ TEST(CudaRenderer, TexturedFramesKeepOnlyTheBuffersAskedFor) {
   EXPECT_EQ(pixels * 3, full.normal.size());
   EXPECT_EQ(pixels, full.object.size());
   EXPECT_EQ(pixels * 2, full.uv.size());
-  EXPECT_TRUE(SameBits(plain.rgba, full.rgba));
+  EXPECT_TRUE(test::SameBits(plain.rgba, full.rgba));
   // Some pixels are textured: their coordinates are not all 0.
   EXPECT_TRUE(std::any_of(full.uv.begin(), full.uv.end(), [](float x) { return x != 0.0f; }));
 }
@@ -259,8 +252,8 @@ TEST(CudaRenderer, SequenceTexturesEachFrameAsASingleRender) {
     if (f + 1 < n) sequence.Submit(scenes[std::size_t(f + 1)]);
     const FrameBuffers got = sequence.Wait();
     const FrameBuffers want = RenderFrameCuda(scenes[std::size_t(f)], s);
-    EXPECT_TRUE(SameBits(got.rgba, want.rgba)) << "frame " << f;
-    EXPECT_TRUE(SameBits(got.uv, want.uv)) << "frame " << f;
+    EXPECT_TRUE(test::SameBits(got.rgba, want.rgba)) << "frame " << f;
+    EXPECT_TRUE(test::SameBits(got.uv, want.uv)) << "frame " << f;
     EXPECT_EQ(got.object, want.object) << "frame " << f;
     EXPECT_TRUE(got.depth.empty()) << "frame " << f;
   }

@@ -141,22 +141,14 @@ FrameBuffers RenderAsTheDevice(const SceneData& sceneIn, const RenderSettings& s
   return CollectFrame(plan, image.Data(), scene, settings, &stats);
 }
 
-bool SameBits(const std::vector<float>& a, const std::vector<float>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
-}
-
 void ExpectSameFrame(const FrameBuffers& want, const FrameBuffers& got, const std::string& what) {
   EXPECT_EQ(want.width, got.width) << what;
   EXPECT_EQ(want.height, got.height) << what;
-  EXPECT_TRUE(SameBits(want.rgba, got.rgba)) << what << ": rgba";
-  EXPECT_TRUE(SameBits(want.depth, got.depth)) << what << ": depth";
-  EXPECT_TRUE(SameBits(want.normal, got.normal)) << what << ": normal";
-  EXPECT_TRUE(SameBits(want.uv, got.uv)) << what << ": uv";
+  EXPECT_TRUE(test::SameBits(want.rgba, got.rgba)) << what << ": rgba";
+  EXPECT_TRUE(test::SameBits(want.depth, got.depth)) << what << ": depth";
+  EXPECT_TRUE(test::SameBits(want.normal, got.normal)) << what << ": normal";
+  EXPECT_TRUE(test::SameBits(want.uv, got.uv)) << what << ": uv";
   EXPECT_EQ(want.object, got.object) << what << ": object ids";
-}
-
-const char* MethodName(Method m) {
-  return m == Method::Exact ? "exact" : m == Method::March ? "march" : "interval";
 }
 
 FrameBuffers RenderAsTheDevice(const SceneData& scene, const RenderSettings& settings,
@@ -179,8 +171,7 @@ TEST(LaunchPlan, EveryClipRendersAsRenderFrame) {
         s.width = 97;
         s.height = 61;
         s.depth = s.normal = s.object = s.uv = true;
-        const std::string what = cf.Name() + " " + MethodName(method) +
-                                 (precision == Precision::Float ? " float" : " double");
+        const std::string what = test::ConfigName(cf, method, precision);
         RenderStats cpuStats, planStats;
         RenderControl control;
         control.stats = &cpuStats;

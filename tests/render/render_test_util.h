@@ -1,12 +1,14 @@
 #pragma once
 // The example clips as the render tests see them: every file in clips/, each at a few frames.
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "anim/clip.h"
 #include "anim/texturing.h"
+#include "render_cpu/renderer.h"
 
 namespace fm::test {
 
@@ -51,6 +53,19 @@ inline std::vector<ClipFrame> ClipSampleFrames() {
     for (int f : picks) frames.push_back({path, f, TexturedSceneAt(clip, textures, f)});
   }
   return frames;
+}
+
+inline const char* MethodName(Method m) {
+  return m == Method::Exact ? "exact" : m == Method::March ? "march" : "interval";
+}
+
+// "clips/x.yaml frame 3 exact float": what a failure message names.
+inline std::string ConfigName(const ClipFrame& cf, Method m, Precision p) {
+  return cf.Name() + " " + MethodName(m) + (p == Precision::Float ? " float" : " double");
+}
+
+inline bool SameBits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
 
 }  // namespace fm::test
