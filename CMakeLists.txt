@@ -12,6 +12,10 @@ endif()
 option(FM_BUILD_TESTS "Build the test suite" ON)
 option(FM_BUILD_BENCH "Build the benchmark programs" ON)
 option(FM_ASSERTIONS "Keep assert() active in optimised builds" OFF)
+# OFF leaves out OpenImageIO and libav*: no image textures, no image or video files, no freemorph
+# command, and of the tests only tests/cuda. It is for a GPU machine that lacks those packages
+# (scripts/gpu-bundle, docs/CUDA.md).
+option(FM_ENABLE_IO "Build image and video I/O (OpenImageIO, libav*) and the freemorph command" ON)
 set(FM_ENABLE_CUDA AUTO CACHE STRING "Build the CUDA backend: AUTO, ON or OFF")
 set_property(CACHE FM_ENABLE_CUDA PROPERTY STRINGS AUTO ON OFF)
 
@@ -27,24 +31,27 @@ endif()
 find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
-find_package(OpenImageIO REQUIRED)
-# Debian's OpenImageIO package config lists /usr/include/opencv4 whether or not OpenCV's headers
-# are installed, and CMake refuses an include directory that does not exist: keep the ones that do.
-foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
-  get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
-  if(dirs)
-    set(kept "")
-    foreach(dir IN LISTS dirs)
-      if(EXISTS "${dir}")
-        list(APPEND kept "${dir}")
-      endif()
-    endforeach()
-    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${kept}")
-  endif()
-endforeach()
+if(FM_ENABLE_IO)
+  find_package(OpenImageIO REQUIRED)
+  # Debian's OpenImageIO package config lists /usr/include/opencv4 whether or not OpenCV's
+  # headers are installed, and CMake refuses an include directory that does not exist: keep the
+  # ones that do.
+  foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+    get_target_property(dirs OpenImageIO::OpenImageIO ${prop})
+    if(dirs)
+      set(kept "")
+      foreach(dir IN LISTS dirs)
+        if(EXISTS "${dir}")
+          list(APPEND kept "${dir}")
+        endif()
+      endforeach()
+      set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${kept}")
+    endif()
+  endforeach()
 
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+endif()
 
 set(FM_HAVE_CUDA OFF)
 if(NOT FM_ENABLE_CUDA STREQUAL "OFF")
@@ -72,7 +79,9 @@ add_subdirectory(core)
 add_subdirectory(anim)
 add_subdirectory(render_cpu)
 add_subdirectory(render_cuda)  # without CUDA, a stub that answers NoDevice
-add_subdirectory(tools)
+if(FM_ENABLE_IO)
+  add_subdirectory(tools)
+endif()
 
 if(FM_BUILD_TESTS)
   enable_testing()

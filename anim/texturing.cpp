@@ -1,7 +1,5 @@
 #include "anim/texturing.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -116,21 +114,6 @@ std::string ResolveBeside(const std::string& file, const std::string& path) {
   if (p.is_absolute()) return path;
   const std::filesystem::path folder = std::filesystem::path(file).parent_path();
   return folder.empty() ? path : (folder / p).lexically_normal().string();
-}
-
-bool ImageReadable(const std::string& path, std::string& why) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    why = std::filesystem::exists(path, ec) ? "not a regular file" : "no such file";
-    return false;
-  }
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    why = OIIO::geterror();
-    if (why.empty()) why = "not an image OpenImageIO can read";
-    return false;
-  }
-  return true;
 }
 
 Affine ShapePlacement(const ShapeDesc& shape) {

@@ -50,8 +50,12 @@ inline constexpr long long kMaxTextureCells = 1LL << 22;
 // `path` as written in `file`: relative to the file's folder unless absolute.
 std::string ResolveBeside(const std::string& file, const std::string& path);
 
-// Whether OpenImageIO can open the image at `path`; `why` says what failed when not.
+// Whether OpenImageIO can open the image at `path`; `why` says what failed when not. Always
+// false in a build without image and video I/O (FM_ENABLE_IO=OFF; image_probe_none.cpp).
 bool ImageReadable(const std::string& path, std::string& why);
+
+// Whether this build reads images at all: false with FM_ENABLE_IO=OFF.
+bool BuildReadsImages();
 
 // The advected samples of every textured visible free form of a clip.
 class ClipTextures {

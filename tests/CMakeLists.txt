@@ -12,7 +12,13 @@ function(fm_add_test name)
                        DISCOVERY_TIMEOUT 30)
 endfunction()
 
-foreach(dir core anim render tools cuda)
+# Without image and video I/O only the CUDA tests are built: the others read the example clips'
+# image textures or write files.
+set(dirs core anim render tools cuda)
+if(NOT FM_ENABLE_IO)
+  set(dirs cuda)
+endif()
+foreach(dir IN LISTS dirs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -208,10 +208,11 @@ TEST(CudaRenderer, SequenceGivesTheFramesOfSingleRendersInOrder) {
 }
 
 // The texture pass needs depth, normal and object ids: they come back from the device whatever
-// was asked for, and only those asked for stay, as on the CPU.
+// was asked for, and only those asked for stay, as on the CPU. The clip's textures are checkers,
+// so that a build without image I/O (the GPU check's bundle) runs this too.
 TEST(CudaRenderer, TexturedFramesKeepOnlyTheBuffersAskedFor) {
   FM_REQUIRE_DEVICE();
-  const SceneData scene = test::LoadClip("clips/textured_mercury.yaml");
+  const SceneData scene = test::LoadClip("clips/stick_vs_elastic.yaml");
   ASSERT_FALSE(scene.textured.empty());
   RenderSettings s;
   s.width = 80;
@@ -233,10 +234,11 @@ TEST(CudaRenderer, TexturedFramesKeepOnlyTheBuffersAskedFor) {
   EXPECT_TRUE(std::any_of(full.uv.begin(), full.uv.end(), [](float x) { return x != 0.0f; }));
 }
 
-// A sequence of textured frames: each comes out of Wait textured, as a single render gives it.
+// A sequence of textured frames (checkers, as above): each comes out of Wait textured, as a single
+// render gives it.
 TEST(CudaRenderer, SequenceTexturesEachFrameAsASingleRender) {
   FM_REQUIRE_DEVICE();
-  const Clip clip = LoadClipFile("clips/textured_mercury.yaml");
+  const Clip clip = LoadClipFile("clips/stick_vs_elastic.yaml");
   ClipTextures textures(clip);
   const FrameRange range = clip.Frames();
   const int n = std::min(3, range.Count());

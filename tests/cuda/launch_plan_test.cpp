@@ -192,7 +192,7 @@ TEST(LaunchPlan, EveryClipRendersAsRenderFrame) {
 // those come back; sizes of one pixel and of whole cells and subcells.
 TEST(LaunchPlan, SettingsAndSizesRenderAsRenderFrame) {
   for (const char* clip : {"clips/ellipsoid_32_perturbations.yaml", "clips/molecule.yaml",
-                           "clips/textured_mercury.yaml"}) {
+                           "clips/stick_vs_elastic.yaml"}) {
     const SceneData scene = test::LoadClip(clip);
     struct Case {
       int width, height;

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "anim/clip.h"
 #include "anim/texturing.h"
+#include "core/error.h"
 #include "render_cpu/renderer.h"
 
 namespace fm::test {
@@ -36,12 +39,26 @@ struct ClipFrame {
   std::string Name() const { return clip + " frame " + std::to_string(frame); }
 };
 
+// The clip at `path`. A build that reads no images (FM_ENABLE_IO=OFF) leaves out, saying so, a
+// clip with an image texture; in every other case a clip that does not load is an error.
+inline std::optional<Clip> LoadClipThisBuildReads(const std::string& path) {
+  try {
+    return LoadClipFile(path);
+  } catch (const ConfigError& e) {
+    if (BuildReadsImages()) throw;
+    std::cout << "[ left out ] " << path << ": " << e.what() << "\n";
+    return std::nullopt;
+  }
+}
+
 // Each clip at its first frame and, when animated, at a middle and its last frame, textures
 // advected from the first frame.
 inline std::vector<ClipFrame> ClipSampleFrames() {
   std::vector<ClipFrame> frames;
   for (const std::string& path : ClipFiles()) {
-    const Clip clip = LoadClipFile(path);
+    const std::optional<Clip> loaded = LoadClipThisBuildReads(path);
+    if (!loaded) continue;
+    const Clip& clip = *loaded;
     const FrameRange range = clip.Frames();
     std::vector<int> picks = {range.first};
     if (clip.Animated()) {
