@@ -53,6 +53,17 @@ if(FM_ENABLE_IO)
   pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 endif()
 
+# fm_image_source(TARGET NAME): TARGET's one file that reads images, NAME.cpp over OpenImageIO,
+# or NAME_none.cpp, which refuses every image, in a build without image and video I/O.
+function(fm_image_source target name)
+  if(FM_ENABLE_IO)
+    target_sources(${target} PRIVATE ${name}.cpp)
+    target_link_libraries(${target} PRIVATE OpenImageIO::OpenImageIO)
+  else()
+    target_sources(${target} PRIVATE ${name}_none.cpp)
+  endif()
+endfunction()
+
 set(FM_HAVE_CUDA OFF)
 if(NOT FM_ENABLE_CUDA STREQUAL "OFF")
   include(CheckLanguage)

@@ -15,9 +15,4 @@ add_library(fm_anim STATIC
   texturing.cpp
   timeline.cpp)
 target_link_libraries(fm_anim PUBLIC fm_core PRIVATE yaml-cpp)
-if(FM_ENABLE_IO)
-  target_sources(fm_anim PRIVATE image_probe.cpp)
-  target_link_libraries(fm_anim PRIVATE OpenImageIO::OpenImageIO)
-else()
-  target_sources(fm_anim PRIVATE image_probe_none.cpp)
-endif()
+fm_image_source(fm_anim image_probe)
