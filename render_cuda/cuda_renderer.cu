@@ -162,8 +162,9 @@ template <class T> void CudaSequence::Impl::Submit(const SceneData& sceneIn, Slo
     FM_CUDA_CHECK(cudaGetLastError());
   }
   FM_CUDA_CHECK(cudaEventRecord(slot.kernelsEnd, slot.stream));
-  FM_CUDA_CHECK(cudaMemcpyAsync(slot.imageStage.Data(), image, plan.imageBytes,
-                                cudaMemcpyDeviceToHost, slot.stream));
+  for (const FramePlan::Span& span : plan.ComingBack())
+    FM_CUDA_CHECK(cudaMemcpyAsync(slot.imageStage.Data() + span.at, image + span.at, span.bytes,
+                                  cudaMemcpyDeviceToHost, slot.stream));
 }
 
 CudaSequence::CudaSequence(const RenderSettings& settings) : impl_(std::make_unique<Impl>()) {

@@ -37,6 +37,20 @@ DeviceImage FramePlan::Image(char* base) const {
           height};
 }
 
+std::vector<FramePlan::Span> FramePlan::ComingBack() const {
+  const std::size_t pixels = Pixels();
+  std::vector<Span> spans;
+  auto add = [&](bool wanted, std::size_t at, std::size_t bytes) {
+    if (wanted && bytes > 0) spans.push_back({at, bytes});
+  };
+  add(true, rgbaAt, pixels * 4 * sizeof(float));
+  add(depth, depthAt, pixels * sizeof(float));
+  add(normal, normalAt, pixels * 3 * sizeof(float));
+  add(object, objectAt, pixels * sizeof(int));
+  add(prune, keptAt, std::size_t(Cells()) * kSubcellsPerCell * sizeof(int));
+  return spans;
+}
+
 namespace {
 
 // Perturbations per pixel the pruned subcells kept, averaged over the image: Σ kept × pixels of

@@ -7,6 +7,7 @@
 // against RenderFrame.
 #include <algorithm>
 #include <cstddef>
+#include <vector>
 
 #include "core/cell_scene.h"
 #include "core/render_pixel.h"
@@ -219,6 +220,15 @@ struct FramePlan {
   int BlocksY() const { return cellsY * (kCellSize / kSubcellSize); }
   DeviceImage Image(char* base) const;
   int* Kept(char* base) const { return At<int>(base, keptAt); }
+
+  // A run of the image buffer's bytes.
+  struct Span {
+    std::size_t at, bytes;
+  };
+  // What comes back to the host, each array written in full by the launches: rgba, the AOVs
+  // coming back, and when pruning the perturbations each subcell kept. Nothing else of the image
+  // buffer (the padding between arrays, `kept` unpruned) is copied or read.
+  std::vector<Span> ComingBack() const;
 };
 
 // Device thread c of the pruning launch: the loop body of the CPU renderer's Prune.

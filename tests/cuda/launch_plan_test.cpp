@@ -138,7 +138,11 @@ FrameBuffers RenderAsTheDevice(const SceneData& sceneIn, const RenderSettings& s
         for (int tx = 0; tx < kSubcellSize; ++tx)
           PixelThread(in.scene, subViews, plan.cellsX, settings.trace, out, bx * kSubcellSize + tx,
                       by * kSubcellSize + ty);
-  return CollectFrame(plan, image.Data(), scene, settings, &stats);
+  // The copy back: only the spans the plan names reach the host's buffer, as on the device.
+  Memory host(plan.imageBytes);
+  for (const FramePlan::Span& span : plan.ComingBack())
+    std::memcpy(host.Data() + span.at, image.Data() + span.at, span.bytes);
+  return CollectFrame(plan, host.Data(), scene, settings, &stats);
 }
 
 void ExpectSameFrame(const FrameBuffers& want, const FrameBuffers& got, const std::string& what) {
@@ -226,7 +230,8 @@ TEST(LaunchPlan, SettingsAndSizesRenderAsRenderFrame) {
   }
 }
 
-// The image buffer: the arrays asked for, each aligned, none overlapping, in the plan's bytes.
+// The image buffer: the arrays asked for, each aligned, none overlapping, in the plan's bytes,
+// and what comes back exactly those arrays.
 TEST(LaunchPlan, ImageArraysDoNotOverlap) {
   SceneData scene = test::LoadClip("clips/three_objects.yaml");
   RenderSettings s;
@@ -254,12 +259,24 @@ TEST(LaunchPlan, ImageArraysDoNotOverlap) {
     for (std::size_t b = a + 1; b < std::size(arrays); ++b)
       EXPECT_LE(arrays[a].at + arrays[a].bytes, arrays[b].at) << "arrays " << a << ", " << b;
   }
-  // Nothing asked for beside the beauty: the other arrays take no bytes.
+  const std::vector<FramePlan::Span> back = plan.ComingBack();
+  ASSERT_EQ(std::size(arrays), back.size());
+  for (std::size_t a = 0; a < back.size(); ++a) {
+    EXPECT_EQ(arrays[a].at, back[a].at) << "array " << a;
+    EXPECT_EQ(arrays[a].bytes, back[a].bytes) << "array " << a;
+  }
+  // Nothing asked for beside the beauty: the other arrays take no bytes, and without pruning no
+  // subcell's count is written or comes back.
   const FramePlan bare(sized, RenderSettings{}, 0);
   EXPECT_FALSE(bare.depth || bare.normal || bare.object);
   EXPECT_EQ(bare.depthAt, bare.normalAt);
   EXPECT_EQ(bare.normalAt, bare.objectAt);
   EXPECT_EQ(nullptr, bare.Image(nullptr).depth);
+  RenderSettings unpruned;
+  unpruned.prune = false;
+  const std::vector<FramePlan::Span> beauty = FramePlan(sized, unpruned, 0).ComingBack();
+  ASSERT_EQ(1u, beauty.size());
+  EXPECT_EQ(pixels * 16, beauty[0].bytes);
 }
 
 }  // namespace
