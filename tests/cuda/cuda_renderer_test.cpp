@@ -80,14 +80,10 @@ TEST(CudaRenderer, EveryClipMatchesTheCpu) {
   int frames = 0, identicalBeauty = 0, identicalAll = 0;
   for (const test::ClipFrame& cf : test::ClipSampleFrames()) {
     const bool textured = !cf.scene.textured.empty();
-    for (Method method : {Method::Exact, Method::March, Method::Interval}) {
-      for (Precision precision : {Precision::Double, Precision::Float}) {
-        RenderSettings s;
-        s.trace.method = method;
-        s.precision = precision;
-        s.width = 97;  // partial cells and subcells at the right and bottom edges
-        s.height = 61;
-        s.depth = s.normal = s.object = s.uv = true;
+    for (Method method : test::kMethods) {
+      for (Precision precision : test::kPrecisions) {
+        // Partial cells and subcells at the right and bottom edges.
+        const RenderSettings s = test::EveryBufferAt(method, precision, 97, 61);
         RenderStats cpuStats, gpuStats;
         RenderControl cpuControl, gpuControl;
         cpuControl.stats = &cpuStats;

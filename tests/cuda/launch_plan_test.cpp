@@ -167,14 +167,9 @@ FrameBuffers RenderAsTheDevice(const SceneData& scene, const RenderSettings& set
 TEST(LaunchPlan, EveryClipRendersAsRenderFrame) {
   int frames = 0;
   for (const test::ClipFrame& cf : test::ClipSampleFrames()) {
-    for (Method method : {Method::Exact, Method::March, Method::Interval}) {
-      for (Precision precision : {Precision::Double, Precision::Float}) {
-        RenderSettings s;
-        s.trace.method = method;
-        s.precision = precision;
-        s.width = 97;
-        s.height = 61;
-        s.depth = s.normal = s.object = s.uv = true;
+    for (Method method : test::kMethods) {
+      for (Precision precision : test::kPrecisions) {
+        const RenderSettings s = test::EveryBufferAt(method, precision, 97, 61);
         const std::string what = test::ConfigName(cf, method, precision);
         RenderStats cpuStats, planStats;
         RenderControl control;

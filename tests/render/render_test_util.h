@@ -72,6 +72,21 @@ inline std::vector<ClipFrame> ClipSampleFrames() {
   return frames;
 }
 
+inline constexpr Method kMethods[] = {Method::Exact, Method::March, Method::Interval};
+inline constexpr Precision kPrecisions[] = {Precision::Double, Precision::Float};
+
+// A width × height frame in `method` and `precision` with every buffer (depth, normal, object
+// ids, texture coordinates); the rest as the defaults.
+inline RenderSettings EveryBufferAt(Method method, Precision precision, int width, int height) {
+  RenderSettings s;
+  s.trace.method = method;
+  s.precision = precision;
+  s.width = width;
+  s.height = height;
+  s.depth = s.normal = s.object = s.uv = true;
+  return s;
+}
+
 inline const char* MethodName(Method m) {
   return m == Method::Exact ? "exact" : m == Method::March ? "march" : "interval";
 }
