@@ -3,8 +3,8 @@
 // the frame's three buffers (scene, cells, image), what each device thread does, and how the
 // image that comes back becomes FrameBuffers. cuda_renderer.cu carries the plan out with device
 // memory, asynchronous copies and kernels; tests/cuda/launch_plan_test carries it out on the host,
-// so that a build without a GPU checks the rebased scene, the cell arenas and the threads' pixels
-// against RenderFrame.
+// so that a build without a GPU checks the rebased scene, the cell arenas, the threads' pixels and
+// the copy back against RenderFrame.
 #include <algorithm>
 #include <cstddef>
 #include <vector>

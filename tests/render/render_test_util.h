@@ -40,12 +40,14 @@ struct ClipFrame {
 };
 
 // The clip at `path`. A build that reads no images (FM_ENABLE_IO=OFF) leaves out, saying so, a
-// clip with an image texture; in every other case a clip that does not load is an error.
+// clip refused for its image texture (the refusal names FM_ENABLE_IO=OFF,
+// anim/image_probe_none.cpp); in every other case a clip that does not load is an error.
 inline std::optional<Clip> LoadClipThisBuildReads(const std::string& path) {
   try {
     return LoadClipFile(path);
   } catch (const ConfigError& e) {
-    if (BuildReadsImages()) throw;
+    if (BuildReadsImages() || std::string(e.what()).find("FM_ENABLE_IO=OFF") == std::string::npos)
+      throw;
     std::cout << "[ left out ] " << path << ": " << e.what() << "\n";
     return std::nullopt;
   }
