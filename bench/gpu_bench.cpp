@@ -1,5 +1,6 @@
 // The CUDA renderer beside the CPU renderer on the same machine: every method and precision, at
-// each size, the first frame of each clip. Prints one table row per configuration.
+// each size, the first frame of each clip. Prints one table row per configuration, then a table
+// of the device's frames overlapping a host step that stands for the encoder.
 // Usage: gpu_bench [--sizes WxH,...] [--repeat N] [--cpu-repeat N] [--no-cpu] CLIP...
 // Each configuration is rendered once on each backend to warm up, then N times; medians are
 // reported. Exit status 3 when no CUDA device can render (the message says why).
@@ -79,6 +80,41 @@ GpuTimes TimeGpu(const fm::SceneData& scene, const fm::RenderSettings& s, int re
   return {Median(kernel), Median(frame), pipelined};
 }
 
+// Per frame with a host step of `hostMs` after each Wait, the CPU kept busy as an encoder keeps
+// it: one frame at a time (Submit, Wait, step), and with the next frame queued before the step,
+// as the command line's frame source does. With the overlap the second is near the larger of the
+// step and the device's frame, not their sum.
+struct OverlapTimes {
+  double serialMs, queuedMs;
+};
+
+OverlapTimes TimeOverlap(const fm::SceneData& scene, const fm::RenderSettings& s, double hostMs,
+                         int frames) {
+  fm::CudaSequence seq(s);
+  seq.Submit(scene);
+  seq.Wait();
+  auto step = [&] {
+    const auto t0 = std::chrono::steady_clock::now();
+    while (Ms(t0, std::chrono::steady_clock::now()) < hostMs) {
+    }
+  };
+  auto t0 = std::chrono::steady_clock::now();
+  for (int f = 0; f < frames; ++f) {
+    seq.Submit(scene);
+    seq.Wait();
+    step();
+  }
+  const double serial = Ms(t0, std::chrono::steady_clock::now()) / frames;
+  t0 = std::chrono::steady_clock::now();
+  seq.Submit(scene);
+  for (int f = 0; f < frames; ++f) {
+    if (f + 1 < frames) seq.Submit(scene);
+    seq.Wait();
+    step();
+  }
+  return {serial, Ms(t0, std::chrono::steady_clock::now()) / frames};
+}
+
 double TimeCpu(const fm::SceneData& scene, const fm::RenderSettings& s, int repeat) {
   std::vector<double> ms;
   for (int r = 0; r <= repeat; ++r) {
@@ -156,6 +192,28 @@ int main(int argc, char** argv) {
             std::fflush(stdout);
           }
         }
+      }
+    }
+    // The device working while the host encodes: exact in double, a 30 ms host step (about what
+    // libx264 takes per 1280x720 frame on two cores, docs/PERFORMANCE.md "Video").
+    constexpr double kHostMs = 30.0;
+    std::printf("\nOverlap: per frame with a %.0f ms host step after each frame, exact, double\n\n",
+                kHostMs);
+    std::printf("| clip | size | one at a time ms | next queued ms |\n|---|---|---:|---:|\n");
+    for (const std::string& path : o.clips) {
+      const fm::Clip clip = fm::LoadClipFile(path);
+      const fm::SceneData scene = clip.SceneAt(clip.Frames().first);
+      const std::string name = path.substr(path.find_last_of('/') + 1);
+      for (const Size& size : o.sizes) {
+        fm::RenderSettings s;
+        s.trace.method = fm::Method::Exact;
+        s.precision = fm::Precision::Double;
+        s.width = size.width;
+        s.height = size.height;
+        const OverlapTimes t = TimeOverlap(scene, s, kHostMs, o.repeat);
+        std::printf("| %s | %dx%d | %.2f | %.2f |\n", name.c_str(), size.width, size.height,
+                    t.serialMs, t.queuedMs);
+        std::fflush(stdout);
       }
     }
   } catch (const std::exception& e) {
