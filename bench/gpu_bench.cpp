@@ -11,6 +11,7 @@
 #include <cstring>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "anim/clip.h"
@@ -168,10 +169,14 @@ int main(int argc, char** argv) {
     std::printf("| clip | size | method | precision | GPU kernel ms | GPU frame ms | "
                 "GPU pipelined ms | CPU ms | CPU/GPU kernel |\n");
     std::printf("|---|---|---|---|---:|---:|---:|---:|---:|\n");
+    // Each clip's first frame, named by its file.
+    std::vector<std::pair<std::string, fm::SceneData>> scenes;
     for (const std::string& path : o.clips) {
       const fm::Clip clip = fm::LoadClipFile(path);
-      const fm::SceneData scene = clip.SceneAt(clip.Frames().first);
-      const std::string name = path.substr(path.find_last_of('/') + 1);
+      scenes.emplace_back(path.substr(path.find_last_of('/') + 1),
+                          clip.SceneAt(clip.Frames().first));
+    }
+    for (const auto& [name, scene] : scenes) {
       for (const Size& size : o.sizes) {
         for (fm::Method method : {fm::Method::Exact, fm::Method::March, fm::Method::Interval}) {
           for (fm::Precision precision : {fm::Precision::Double, fm::Precision::Float}) {
@@ -200,10 +205,7 @@ int main(int argc, char** argv) {
     std::printf("\nOverlap: per frame with a %.0f ms host step after each frame, exact, double\n\n",
                 kHostMs);
     std::printf("| clip | size | one at a time ms | next queued ms |\n|---|---|---:|---:|\n");
-    for (const std::string& path : o.clips) {
-      const fm::Clip clip = fm::LoadClipFile(path);
-      const fm::SceneData scene = clip.SceneAt(clip.Frames().first);
-      const std::string name = path.substr(path.find_last_of('/') + 1);
+    for (const auto& [name, scene] : scenes) {
       for (const Size& size : o.sizes) {
         fm::RenderSettings s;
         s.trace.method = fm::Method::Exact;
