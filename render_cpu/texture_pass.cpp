@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -17,7 +16,6 @@
 #include <vector>
 
 #include "core/camera.h"
-#include "core/color.h"
 #include "core/error.h"
 #include "core/mip_texture.h"
 #include "core/pixel_rays.h"

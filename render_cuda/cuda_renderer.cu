@@ -110,7 +110,6 @@ struct Slot {
   PinnedBuffer sceneStage, imageStage;
   SceneData sized;  // the frame's scene at its size, for the texture pass once it is back
   FramePlan plan;
-  bool pending = false;
 };
 
 }  // namespace
@@ -196,7 +195,6 @@ void CudaSequence::Submit(const SceneData& scene) {
     impl_->Submit<float>(scene, slot);
   else
     impl_->Submit<double>(scene, slot);
-  slot.pending = true;
   ++impl_->submitted;
 }
 
@@ -204,7 +202,6 @@ FrameBuffers CudaSequence::Wait(RenderStats* stats, double* kernelMs) {
   if (Pending() == 0) throw ValueError("CudaSequence: no frame submitted");
   Slot& slot = impl_->slots[impl_->collected % kInFlight];
   ++impl_->collected;
-  slot.pending = false;
   FM_CUDA_CHECK(cudaStreamSynchronize(slot.stream));
   if (kernelMs) {
     float ms = 0;

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,12 +31,13 @@ class Memory {
     Poison();
   }
   char* Data() { return reinterpret_cast<char*>(words_.data()); }
+  const char* Data() const { return reinterpret_cast<const char*>(words_.data()); }
   std::size_t Bytes() const { return bytes_; }
   void Poison() { std::memset(words_.data(), 0x7f, words_.size() * sizeof(std::max_align_t)); }
 
   // Whether [p, p + count) lies inside.
   template <class U>
-  bool Holds(const U* p, int count) {
+  bool Holds(const U* p, int count) const {
     const auto* begin = reinterpret_cast<const char*>(p);
     return count == 0 ||
            (begin >= Data() && begin + sizeof(U) * std::size_t(count) <= Data() + bytes_);
@@ -48,7 +50,7 @@ class Memory {
 
 // Every pointer the kernels follow from `in` leads into `device`.
 template <class T>
-void ExpectAllInside(const PruneInput<T>& in, int materialCount, Memory& device,
+void ExpectAllInside(const PruneInput<T>& in, int materialCount, const Memory& device,
                      const std::string& what) {
   const SceneView<T>& v = in.scene;
   int perturbations = 0;
@@ -90,6 +92,19 @@ void ExpectAllInside(const PruneInput<T>& in, int materialCount, Memory& device,
   EXPECT_TRUE(device.Holds(in.leafSupports, leaves)) << what;
 }
 
+// The scene staged as Submit stages it, with its pointers aimed at `device`, and copied there.
+// The stage is poisoned before it is freed, so that a pointer left aimed at it reads garbage.
+template <class T>
+PruneInput<T> Upload(const FlatScene<T>& flat, int materialCount, std::optional<Memory>& device) {
+  const SceneUpload<T> upload(flat, materialCount);
+  Memory stage(upload.Bytes());
+  device.emplace(upload.Bytes());
+  const PruneInput<T> in = upload.Stage(stage.Data(), device->Data());
+  std::memcpy(device->Data(), stage.Data(), upload.Bytes());
+  stage.Poison();
+  return in;
+}
+
 // A frame as the device would render it, every launch's threads run one after another.
 template <class T>
 FrameBuffers RenderAsTheDevice(const SceneData& sceneIn, const RenderSettings& settings,
@@ -100,27 +115,16 @@ FrameBuffers RenderAsTheDevice(const SceneData& sceneIn, const RenderSettings& s
   const CellCapacity capacity = CapacityOf(flat->View());
   Memory image(plan.imageBytes);
 
-  std::unique_ptr<Memory> stage;
-  Memory sceneMemory(1);
-  PruneInput<T> in;
-  {
-    const SceneUpload<T> upload(*flat, int(scene.materials.size()));
-    stage = std::make_unique<Memory>(upload.Bytes());
-    sceneMemory = Memory(upload.Bytes());
-    in = upload.Stage(stage->Data(), sceneMemory.Data());
-  }
-  std::memcpy(sceneMemory.Data(), stage->Data(), sceneMemory.Bytes());
-  // Nothing the kernels read may lie in the stage or the flat scene.
-  stage->Poison();
-  stage.reset();
-  flat.reset();
-  ExpectAllInside(in, int(scene.materials.size()), sceneMemory, what);
+  std::optional<Memory> sceneMemory;
+  const PruneInput<T> in = Upload(*flat, int(scene.materials.size()), sceneMemory);
+  flat.reset();  // nothing the kernels read may lie in the flat scene either
+  ExpectAllInside(in, int(scene.materials.size()), *sceneMemory, what);
 
   const SceneView<T>* subViews = nullptr;
-  std::unique_ptr<Memory> cellMemory;
+  std::optional<Memory> cellMemory;
   if (plan.prune) {
     const CellPlan<T> cells(capacity, plan.Cells());
-    cellMemory = std::make_unique<Memory>(cells.Bytes());
+    cellMemory.emplace(cells.Bytes());
     const CellArena<T> arena =
         cells.Carve(cellMemory->Data(), plan.Kept(image.Data()), plan.cellsX);
     constexpr int threads = 64;  // as the launcher's blocks: the last one runs past the end
